@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(flypath VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLYPATH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FLYPATH_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(FLYPATH_NATIVE "Tune for the build machine (-march=native)" OFF)
+
+# Every dependency comes from Debian's packages (see README.md, "Dependencies").
+find_package(glm REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings are on for flypath's own targets only.
+add_library(flypath_warnings INTERFACE)
+target_compile_options(flypath_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# Explicit GLM constructors: a dvec3 is never silently cut to a dvec2.
+add_library(flypath_glm INTERFACE)
+target_link_libraries(flypath_glm INTERFACE glm::glm)
+target_compile_definitions(flypath_glm INTERFACE GLM_FORCE_EXPLICIT_CTOR GLM_FORCE_XYZW_ONLY)
+if(FLYPATH_NATIVE)
+  target_compile_options(flypath_warnings INTERFACE -march=native)
+endif()
+
+add_subdirectory(src)
+
+# Tests and benchmarks live side by side under tests/, mirroring src/. Benchmarks are
+# separate executables (never part of ctest): they print figures, they do not judge them.
+if(FLYPATH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+if(FLYPATH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+if(FLYPATH_BUILD_TESTS OR FLYPATH_BUILD_BENCHMARKS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,11 @@
+# The spline mathematics: depends on GLM alone.
+add_library(flypath_spline
+  arc_length.cpp
+  basis.cpp
+  bezier.cpp
+  bspline_curve.cpp
+  gauss_legendre.cpp
+  knots.cpp
+  nurbs_surface.cpp)
+target_include_directories(flypath_spline PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(flypath_spline PUBLIC flypath_glm PRIVATE flypath_warnings)

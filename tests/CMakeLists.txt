@@ -1,0 +1,22 @@
+include(GoogleTest)
+
+# flypath_add_test(NAME source... LIBS lib...): one GoogleTest executable, its tests
+# registered with ctest one by one.
+function(flypath_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main flypath_warnings)
+  target_compile_definitions(${name} PRIVATE
+    FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLYPATH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# flypath_add_benchmark(NAME source... LIBS lib...): a Google Benchmark executable, not a test.
+function(flypath_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark flypath_warnings)
+endfunction()
+
+add_subdirectory(spline)
