@@ -23,6 +23,11 @@ find_package(nlohmann_json 3 REQUIRED)
 # Warnings are on for flypath's own targets only.
 add_library(flypath_warnings INTERFACE)
 target_compile_options(flypath_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 false positives: -Wrestrict on "literal" + std::string (GCC bug 105329) and
+# -Wmaybe-uninitialized on std::optional members (GCC bug 80635). -Wuninitialized stays on.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(flypath_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
+endif()
 # Explicit GLM constructors: a dvec3 is never silently cut to a dvec2.
 add_library(flypath_glm INTERFACE)
 target_link_libraries(flypath_glm INTERFACE glm::glm)

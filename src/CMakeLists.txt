@@ -1,7 +1,5 @@
 # One library per module; dependencies point one way:
-# core <- spline (GLM only) <- path <- parse (YAML) <- app.
+# core <- spline (GLM only) <- path, geometry (Assimp) <- scene <- render (Embree, TBB)
+#      <- image (OpenImageIO), sequence <- parse (YAML) <- app.
 add_subdirectory(core)
 add_subdirectory(spline)
-add_subdirectory(path)
-add_subdirectory(parse)
-add_subdirectory(app)

@@ -1,7 +1,8 @@
 include(GoogleTest)
 
 # flypath_add_test(NAME source... LIBS lib...): one GoogleTest executable, its tests
-# registered with ctest one by one.
+# registered with ctest one by one as NAME.Suite.Test (so `ctest -R spline_test` selects one
+# executable's tests).
 function(flypath_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -9,7 +10,7 @@ function(flypath_add_test name)
   target_compile_definitions(${name} PRIVATE
     FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLYPATH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # flypath_add_benchmark(NAME source... LIBS lib...): a Google Benchmark executable, not a test.

@@ -14,20 +14,35 @@ namespace flypath::spline {
 namespace {
 constexpr double kRelativeTolerance = 1e-13;
 constexpr int kMaxDepth = 40;
+// A bound on the work of one table: refinement stops once this many cuts exist. Only a speed
+// that no tolerance can resolve gets near it (rounding noise, where the curve stands still).
+constexpr size_t kMaxCuts = size_t(1) << 15;
 }  // namespace
 
 ArcLengthTable::ArcLengthTable(SpeedFunction speed, std::vector<double> breakpoints)
     : speed_(std::move(speed)) {
   cutT_.push_back(breakpoints.front());
   cutS_.push_back(0.0);
+  // A first estimate of each piece and of the whole length: the tolerance is relative to the
+  // whole curve's length, not to each piece's. Relative to a piece, a span where the curve
+  // stands still (its speed rounding noise, never smooth) could not converge, and its
+  // refinement would not end.
+  std::vector<double> wholes(breakpoints.size(), 0.0);
+  double total = 0.0;
+  for (size_t j = 0; j + 1 < breakpoints.size(); ++j) {
+    if (!(breakpoints[j + 1] > breakpoints[j])) continue;
+    wholes[j] = integrateGauss16(speed_, breakpoints[j], breakpoints[j + 1]);
+    total += std::abs(wholes[j]);
+  }
+  const double range = breakpoints.back() - breakpoints.front();
+  // The error allowed on a sub-piece is proportional to its share of the parameter range,
+  // so that the pieces' errors add up to at most kRelativeTolerance of the whole.
+  const double tolerancePerUnit = range > 0 ? kRelativeTolerance * total / range : 0.0;
   for (size_t j = 0; j + 1 < breakpoints.size(); ++j) {
     const double a = breakpoints[j];
     const double b = breakpoints[j + 1];
     if (!(b > a)) continue;
-    const double whole = integrateGauss16(speed_, a, b);
-    // The error allowed on a sub-piece is proportional to its share of the parameter range,
-    // so that the pieces' errors add up to at most kRelativeTolerance of the whole.
-    addPiece(a, b, whole, kRelativeTolerance * std::abs(whole) / (b - a), 0);
+    addPiece(a, b, wholes[j], tolerancePerUnit, 0);
   }
 }
 
@@ -39,7 +54,7 @@ void ArcLengthTable::addPiece(double a, double b, double whole, double tolerance
   const double error = std::abs(left + right - whole);
   const bool converged =
       error <= tolerancePerUnit * (b - a) || error <= kRelativeTolerance * std::abs(left + right);
-  if (converged || depth >= kMaxDepth || !(mid > a && mid < b)) {
+  if (converged || depth >= kMaxDepth || cutT_.size() >= kMaxCuts || !(mid > a && mid < b)) {
     cutT_.push_back(mid);
     cutS_.push_back(cutS_.back() + left);
     cutT_.push_back(b);

@@ -13,11 +13,12 @@ namespace flypath::spline {
 
 // s(t) and t(s) of one curve. Built once: the domain is cut at its breakpoints (knots, where
 // the speed may lose smoothness), each piece is split adaptively until the 16-point
-// Gauss-Legendre rule agrees with its two halves to ~1e-13 relative, and the table keeps s
-// at every cut. s(t) then integrates from the nearest cut with the same rule; t(s) is Newton's
-// method on s(t) - s safeguarded by bisection inside the bracketing cut interval. Both are
-// accurate to better than 1e-9 relative to the curve's length (1e-12 in practice); no
-// polyline is involved.
+// Gauss-Legendre rule agrees with its two halves to ~1e-13 of the whole curve's length (its
+// share by parameter width; at most 2^15 cuts, reached only where the speed is rounding noise,
+// as on a span where the curve stands still), and the table keeps s at every cut. s(t) then
+// integrates from the nearest cut with the same rule; t(s) is Newton's method on s(t) - s
+// safeguarded by bisection inside the bracketing cut interval. Both are accurate to better
+// than 1e-9 relative to the curve's length (1e-12 in practice); no polyline is involved.
 class ArcLengthTable {
  public:
   using SpeedFunction = std::function<double(double)>;  // t -> |dP/dt|

@@ -51,35 +51,104 @@ void homogeneousDerivatives(const KnotVector& knots, int order,
   }
 }
 
-template <int kOrder>
-CurveDerivatives evaluateFixed(const KnotVector& knots, int order,
+// Position and, for kDerivCount = 1, velocity from the value-and-first-derivative kernel,
+// the case a camera path evaluates per frame. Rational curves apply the quotient rule.
+template <int kOrder, int kDerivCount>
+CurveDerivatives evaluateFirst(const KnotVector& knots, int order,
                                const std::vector<glm::dvec3>& points, const double* weights,
-                               double t, int derivCount, int span) {
-  const int n = std::min(derivCount, (kOrder > 0 ? kOrder : order) - 1);
+                               double t, int span) {
+  const int m = kOrder > 0 ? kOrder : order;
+  constexpr int kSize = kOrder > 0 ? kOrder : kMaxOrder;
+  double values[kSize];
+  double derivs[kSize];
+  if constexpr (kDerivCount == 0)
+    basisFunctions<kOrder>(knots, span, m, t, values);
+  else
+    basisFunctionsWithDerivative<kOrder>(knots, span, m, t, values, derivs);
+  const int first = span - m + 1;
+  const glm::dvec3* point = points.data() + first;
+  CurveDerivatives result;
+  if (!weights) {
+    // sum N_k = 1 exactly in exact arithmetic; no division for the polynomial curve.
+    glm::dvec3 position(0.0);
+    glm::dvec3 velocity(0.0);
+    for (int i = 0; i < m; ++i) {
+      position += values[i] * point[i];
+      if constexpr (kDerivCount > 0) velocity += derivs[i] * point[i];
+    }
+    result.position = position;
+    if constexpr (kDerivCount > 0) result.first = velocity;
+    return result;
+  }
+  const double* weight = weights + first;
+  glm::dvec3 a0(0.0);
+  glm::dvec3 a1(0.0);
+  double w0 = 0.0;
+  double w1 = 0.0;
+  for (int i = 0; i < m; ++i) {
+    const double wi = weight[i] * values[i];
+    a0 += wi * point[i];
+    w0 += wi;
+    if constexpr (kDerivCount > 0) {
+      const double wd = weight[i] * derivs[i];
+      a1 += wd * point[i];
+      w1 += wd;
+    }
+  }
+  const double inverseWeight = 1.0 / w0;
+  result.position = a0 * inverseWeight;
+  if constexpr (kDerivCount > 0) result.first = (a1 - w1 * result.position) * inverseWeight;
+  return result;
+}
+
+// Up to the second derivative, from the general derivative kernel.
+template <int kOrder>
+CurveDerivatives evaluateSecond(const KnotVector& knots, int order,
+                                const std::vector<glm::dvec3>& points, const double* weights,
+                                double t, int span) {
+  const int n = std::min(2, (kOrder > 0 ? kOrder : order) - 1);
   glm::dvec3 a[3];
   double w[3];
   homogeneousDerivatives<kOrder>(knots, order, points, weights, t, n, span, a, w);
   CurveDerivatives result;
   if (!weights) {
-    // sum N_k = 1 exactly in exact arithmetic; no division for the polynomial curve.
     result.position = a[0];
     if (n >= 1) result.first = a[1];
     if (n >= 2) result.second = a[2];
     return result;
   }
+  // Beyond the degree the homogeneous derivatives vanish but the rational ones do not (a
+  // rational curve of order 2 bends): the quotient rule runs to the second derivative always.
+  for (int j = n + 1; j <= 2; ++j) {
+    a[j] = glm::dvec3(0.0);
+    w[j] = 0.0;
+  }
   const double inverseWeight = 1.0 / w[0];
   result.position = a[0] * inverseWeight;
-  if (n >= 1) result.first = (a[1] - w[1] * result.position) * inverseWeight;
-  if (n >= 2)
-    result.second = (a[2] - 2.0 * w[1] * result.first - w[2] * result.position) * inverseWeight;
+  result.first = (a[1] - w[1] * result.position) * inverseWeight;
+  result.second = (a[2] - 2.0 * w[1] * result.first - w[2] * result.position) * inverseWeight;
   return result;
+}
+
+template <int kOrder>
+CurveDerivatives evaluateFixed(const KnotVector& knots, int order,
+                               const std::vector<glm::dvec3>& points, const double* weights,
+                               double t, int derivCount, int span) {
+  switch (derivCount) {
+    case 0:
+      return evaluateFirst<kOrder, 0>(knots, order, points, weights, t, span);
+    case 1:
+      return evaluateFirst<kOrder, 1>(knots, order, points, weights, t, span);
+    default:
+      return evaluateSecond<kOrder>(knots, order, points, weights, t, span);
+  }
 }
 
 CurveDerivatives evaluateAny(const KnotVector& knots, int order,
                              const std::vector<glm::dvec3>& points, const double* weights, double t,
                              int derivCount, int* spanHint) {
-  const ParamRange domain = bsplineDomain(knots, order);
-  t = std::clamp(t, domain.begin, domain.end);
+  // The domain [t_{m-1}, t_{L+1}] read in place: no call, no ParamRange per evaluation.
+  t = std::clamp(t, knots[order - 1], knots[knots.size() - order]);
   derivCount = std::clamp(derivCount, 0, 2);
   const int span = spanFor(knots, order, t, spanHint);
   // Fixed orders unroll; cubic (m = 4) paths and bicubic patches are by far the most common.

@@ -1,24 +1,16 @@
 #pragma once
 
-#include <sstream>
+#include <charconv>
 #include <string>
 
 namespace flypath::spline {
 
-// A number as it would be written back into an input file: shortest round-trip form.
+// A number as it would be written in an input file: the shortest text that reads back as the
+// same double (190, 0.1, 1e-300, nan, inf).
 inline std::string numberText(double x) {
-  std::ostringstream out;
-  out.precision(17);
-  out << x;
-  std::string text = out.str();
-  // Prefer the short form where it reads back the same (0.1 rather than 0.10000000000000001).
-  for (int digits = 1; digits < 17; ++digits) {
-    std::ostringstream shorter;
-    shorter.precision(digits);
-    shorter << x;
-    if (std::stod(shorter.str()) == x) return shorter.str();
-  }
-  return text;
+  char buffer[64];
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
 }
 
 }  // namespace flypath::spline

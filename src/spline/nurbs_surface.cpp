@@ -13,74 +13,96 @@ namespace flypath::spline {
 
 namespace {
 
-// Homogeneous sums S = sum w P N N (xyz) and sum w N N (w), and their partials.
-struct HomogeneousDerivatives {
-  glm::dvec4 s{0.0}, su{0.0}, sv{0.0}, suv{0.0};
-};
-
-template <int kOrderU, int kOrderV>
-HomogeneousDerivatives homogeneousDerivatives(const NurbsSurface& surface, double u, double v,
-                                              int derivCount) {
-  const int m = kOrderU > 0 ? kOrderU : surface.orderU;
-  const int n = kOrderV > 0 ? kOrderV : surface.orderV;
-  const int spanU = findSpan(surface.knotsU, m, u);
-  const int spanV = findSpan(surface.knotsV, n, v);
-  double basisU[2 * kMaxOrder] = {};
-  double basisV[2 * kMaxOrder] = {};
-  basisFunctionDerivatives<kOrderU>(surface.knotsU, spanU, m, u, derivCount, basisU);
-  basisFunctionDerivatives<kOrderV>(surface.knotsV, spanV, n, v, derivCount, basisV);
-  const int firstU = spanU - m + 1;
-  const int firstV = spanV - n + 1;
-  const bool rational = !surface.weights.empty();
-  HomogeneousDerivatives h;
-  // Separable: first along v for each row i, then along u.
-  for (int i = 0; i < m; ++i) {
-    glm::dvec4 row(0.0), rowV(0.0);
-    const size_t base = size_t(firstU + i) * surface.countV + firstV;
-    for (int k = 0; k < n; ++k) {
-      const glm::dvec3& p = surface.points[base + k];
-      const double w = rational ? surface.weights[base + k] : 1.0;
-      const glm::dvec4 pw(p.x * w, p.y * w, p.z * w, w);
-      row += basisV[k] * pw;
-      if (derivCount > 0) rowV += basisV[kMaxOrder + k] * pw;
-    }
-    h.s += basisU[i] * row;
-    if (derivCount > 0) {
-      h.su += basisU[kMaxOrder + i] * row;
-      h.sv += basisU[i] * rowV;
-      h.suv += basisU[kMaxOrder + i] * rowV;
-    }
-  }
-  return h;
-}
-
-HomogeneousDerivatives homogeneous(const NurbsSurface& surface, double u, double v,
-                                   int derivCount) {
-  const ParamRange du = surface.domainU();
-  const ParamRange dv = surface.domainV();
-  u = std::clamp(u, du.begin, du.end);
-  v = std::clamp(v, dv.begin, dv.end);
-  if (surface.orderU == 4 && surface.orderV == 4)
-    return homogeneousDerivatives<4, 4>(surface, u, v, derivCount);
-  if (surface.orderU == 3 && surface.orderV == 3)
-    return homogeneousDerivatives<3, 3>(surface, u, v, derivCount);
-  if (surface.orderU == 2 && surface.orderV == 2)
-    return homogeneousDerivatives<2, 2>(surface, u, v, derivCount);
-  return homogeneousDerivatives<0, 0>(surface, u, v, derivCount);
-}
-
 glm::dvec3 xyz(const glm::dvec4& p) {
   return glm::dvec3(p.x, p.y, p.z);
 }
 
-SurfaceDerivatives project(const HomogeneousDerivatives& h) {
+// The patch point and, for kDerivCount = 1, its partials, from the m x n control points whose
+// basis functions do not vanish at (u, v), which must lie in the domain. Separable: first along
+// v for each row i, then along u. A non-rational patch needs no homogeneous coordinate (its
+// basis products sum to 1), a rational one the quotient rule with one division.
+template <int kOrderU, int kOrderV, int kDerivCount>
+SurfaceDerivatives evaluateFixed(const NurbsSurface& surface, double u, double v) {
+  const int m = kOrderU > 0 ? kOrderU : surface.orderU;
+  const int n = kOrderV > 0 ? kOrderV : surface.orderV;
+  constexpr int kSizeU = kOrderU > 0 ? kOrderU : kMaxOrder;
+  constexpr int kSizeV = kOrderV > 0 ? kOrderV : kMaxOrder;
+  const int spanU = findSpan(surface.knotsU, m, u);
+  const int spanV = findSpan(surface.knotsV, n, v);
+  double basisU[kSizeU], basisV[kSizeV];
+  double derivU[kSizeU], derivV[kSizeV];
+  if constexpr (kDerivCount == 0) {
+    basisFunctions<kOrderU>(surface.knotsU, spanU, m, u, basisU);
+    basisFunctions<kOrderV>(surface.knotsV, spanV, n, v, basisV);
+  } else {
+    basisFunctionsWithDerivative<kOrderU>(surface.knotsU, spanU, m, u, basisU, derivU);
+    basisFunctionsWithDerivative<kOrderV>(surface.knotsV, spanV, n, v, basisV, derivV);
+  }
+  const size_t firstRow = size_t(spanU - m + 1) * surface.countV + size_t(spanV - n + 1);
+  const glm::dvec3* points = surface.points.data() + firstRow;
   SurfaceDerivatives d;
-  const double w = h.s.w;
-  d.position = xyz(h.s) / w;
-  d.du = (xyz(h.su) - h.su.w * d.position) / w;
-  d.dv = (xyz(h.sv) - h.sv.w * d.position) / w;
-  d.duv = (xyz(h.suv) - h.suv.w * d.position - h.su.w * d.dv - h.sv.w * d.du) / w;
+  if (surface.weights.empty()) {
+    glm::dvec3 s(0.0), su(0.0), sv(0.0), suv(0.0);
+    for (int i = 0; i < m; ++i) {
+      const glm::dvec3* p = points + size_t(i) * surface.countV;
+      glm::dvec3 row(0.0), rowV(0.0);
+      for (int k = 0; k < n; ++k) {
+        row += basisV[k] * p[k];
+        if constexpr (kDerivCount > 0) rowV += derivV[k] * p[k];
+      }
+      s += basisU[i] * row;
+      if constexpr (kDerivCount > 0) {
+        su += derivU[i] * row;
+        sv += basisU[i] * rowV;
+        suv += derivU[i] * rowV;
+      }
+    }
+    d.position = s;
+    if constexpr (kDerivCount > 0) {
+      d.du = su;
+      d.dv = sv;
+      d.duv = suv;
+    }
+    return d;
+  }
+  const double* weights = surface.weights.data() + firstRow;
+  glm::dvec4 s(0.0), su(0.0), sv(0.0), suv(0.0);
+  for (int i = 0; i < m; ++i) {
+    const glm::dvec3* p = points + size_t(i) * surface.countV;
+    const double* w = weights + size_t(i) * surface.countV;
+    glm::dvec4 row(0.0), rowV(0.0);
+    for (int k = 0; k < n; ++k) {
+      const glm::dvec4 pw(p[k].x * w[k], p[k].y * w[k], p[k].z * w[k], w[k]);
+      row += basisV[k] * pw;
+      if constexpr (kDerivCount > 0) rowV += derivV[k] * pw;
+    }
+    s += basisU[i] * row;
+    if constexpr (kDerivCount > 0) {
+      su += derivU[i] * row;
+      sv += basisU[i] * rowV;
+      suv += derivU[i] * rowV;
+    }
+  }
+  const double inverseWeight = 1.0 / s.w;
+  d.position = xyz(s) * inverseWeight;
+  if constexpr (kDerivCount > 0) {
+    d.du = (xyz(su) - su.w * d.position) * inverseWeight;
+    d.dv = (xyz(sv) - sv.w * d.position) * inverseWeight;
+    d.duv = (xyz(suv) - suv.w * d.position - su.w * d.dv - sv.w * d.du) * inverseWeight;
+  }
   return d;
+}
+
+// evaluateFixed for (u, v) already clamped to the domain.
+template <int kDerivCount>
+SurfaceDerivatives evaluateInDomain(const NurbsSurface& surface, double u, double v) {
+  if (surface.orderU == 4 && surface.orderV == 4)
+    return evaluateFixed<4, 4, kDerivCount>(surface, u, v);
+  if (surface.orderU == 3 && surface.orderV == 3)
+    return evaluateFixed<3, 3, kDerivCount>(surface, u, v);
+  if (surface.orderU == 2 && surface.orderV == 2)
+    return evaluateFixed<2, 2, kDerivCount>(surface, u, v);
+  return evaluateFixed<0, 0, kDerivCount>(surface, u, v);
 }
 
 // |a x b| is negligible against |a| |b|, or both partials are negligible against the patch.
@@ -106,7 +128,7 @@ std::optional<std::string> surfaceProblem(const NurbsSurface& surface) {
     const glm::dvec3& p = surface.points[j];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       return "control point [" + std::to_string(j / surface.countV) + "][" +
-             std::to_string(j % surface.countV) + "] is not finite";
+             std::to_string(j % surface.countV) + "] is not finite; coordinates must be numbers";
   }
   if (!surface.weights.empty()) {
     if (surface.weights.size() != count)
@@ -122,12 +144,19 @@ std::optional<std::string> surfaceProblem(const NurbsSurface& surface) {
 }
 
 glm::dvec3 evaluate(const NurbsSurface& surface, double u, double v) {
-  const HomogeneousDerivatives h = homogeneous(surface, u, v, 0);
-  return xyz(h.s) / h.s.w;
+  const ParamRange domainU = surface.domainU();
+  const ParamRange domainV = surface.domainV();
+  u = std::clamp(u, domainU.begin, domainU.end);
+  v = std::clamp(v, domainV.begin, domainV.end);
+  return evaluateInDomain<0>(surface, u, v).position;
 }
 
 SurfaceDerivatives evaluateDerivatives(const NurbsSurface& surface, double u, double v) {
-  return project(homogeneous(surface, u, v, 1));
+  const ParamRange domainU = surface.domainU();
+  const ParamRange domainV = surface.domainV();
+  u = std::clamp(u, domainU.begin, domainU.end);
+  v = std::clamp(v, domainV.begin, domainV.end);
+  return evaluateInDomain<1>(surface, u, v);
 }
 
 SurfaceSample evaluateWithNormal(const NurbsSurface& surface, double u, double v) {
@@ -135,12 +164,16 @@ SurfaceSample evaluateWithNormal(const NurbsSurface& surface, double u, double v
   const ParamRange domainV = surface.domainV();
   u = std::clamp(u, domainU.begin, domainU.end);
   v = std::clamp(v, domainV.begin, domainV.end);
-  const SurfaceDerivatives d = evaluateDerivatives(surface, u, v);
+  const SurfaceDerivatives d = evaluateInDomain<1>(surface, u, v);
   SurfaceSample sample{d.position, d.du, d.dv, glm::dvec3(0.0, 0.0, 1.0), false};
   const glm::dvec3 cross = glm::cross(d.du, d.dv);
-  const double scale = std::max({glm::length(d.du), glm::length(d.dv), 1e-300});
-  if (!degenerate(cross, scale)) {
-    sample.normal = cross / glm::length(cross);
+  // One square root each for the test and the normal: sqrt is monotonic, so the larger
+  // partial's length is the square root of the larger squared length.
+  const double crossLength = glm::length(cross);
+  const double scale =
+      std::max(std::sqrt(std::max(glm::dot(d.du, d.du), glm::dot(d.dv, d.dv))), 1e-300);
+  if (crossLength > 1e-14 * scale * scale) {
+    sample.normal = cross * (1.0 / crossLength);
     return sample;
   }
   sample.normalFallback = true;
