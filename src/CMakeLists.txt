@@ -3,3 +3,4 @@
 #      <- image (OpenImageIO), sequence <- parse (YAML) <- app.
 add_subdirectory(core)
 add_subdirectory(spline)
+add_subdirectory(geometry)

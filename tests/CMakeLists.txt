@@ -21,3 +21,4 @@ function(flypath_add_benchmark name)
 endfunction()
 
 add_subdirectory(spline)
+add_subdirectory(geometry)

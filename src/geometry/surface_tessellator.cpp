@@ -1,0 +1,755 @@
+#include "geometry/surface_tessellator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/error.h"
+#include "geometry/mesh_welding.h"
+#include "spline/basis.h"
+#include "spline/bspline_curve.h"
+
+namespace flypath::geometry {
+
+namespace {
+
+using spline::NurbsCurve;
+using spline::NurbsSurface;
+
+constexpr double kSideShare = 0.3;       // sides are split to this fraction of the tolerance
+constexpr double kInteriorShare = 0.85;  // interior grids aim at this fraction
+constexpr double kSafety = 1.15;         // on sampled second derivatives
+constexpr int kSideSamples = 12;         // intervals sampled along a side
+constexpr int kCellSamples = 6;          // intervals sampled along each direction of a cell
+constexpr int kMaxRefinements = 8;       // of one side or one cell before giving up
+
+std::string text(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x);
+  return buffer;
+}
+
+// The largest absolute coordinate and the bounding-box diagonal of the control points: the
+// scale against which rounding noise is judged.
+double controlScale(const NurbsSurface& s) {
+  glm::dvec3 lo = s.points.front();
+  glm::dvec3 hi = lo;
+  double largest = 0.0;
+  for (const glm::dvec3& p : s.points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+    largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  }
+  return std::max(largest, glm::length(hi - lo));
+}
+
+bool clampedAtBegin(const spline::KnotVector& knots, int order) {
+  for (int k = 1; k < order; ++k)
+    if (knots[k] != knots[0]) return false;
+  return true;
+}
+
+bool clampedAtEnd(const spline::KnotVector& knots, int order) {
+  const std::size_t n = knots.size();
+  for (int k = 1; k < order; ++k)
+    if (knots[n - 1 - k] != knots[n - 1]) return false;
+  return true;
+}
+
+// The boundary curve of `s` where the other parameter is fixed at `fixed` (its domain begin
+// or end): along u (v fixed) or along v (u fixed). At a clamped end it is the first or last
+// control row, copied exactly; otherwise the rows blended by the basis at `fixed`.
+NurbsCurve boundaryCurve(const NurbsSurface& s, bool alongU, bool atEnd) {
+  const spline::KnotVector& fixedKnots = alongU ? s.knotsV : s.knotsU;
+  const int fixedOrder = alongU ? s.orderV : s.orderU;
+  const int fixedCount = alongU ? s.countV : s.countU;
+  const int count = alongU ? s.countU : s.countV;
+  auto pointAt = [&](int c, int r) { return alongU ? s.point(c, r) : s.point(r, c); };
+  auto weightAt = [&](int c, int r) { return alongU ? s.weight(c, r) : s.weight(r, c); };
+
+  NurbsCurve curve;
+  curve.order = alongU ? s.orderU : s.orderV;
+  curve.knots = alongU ? s.knotsU : s.knotsV;
+  curve.points.resize(count);
+  curve.weights.resize(count);
+  const bool clamped =
+      atEnd ? clampedAtEnd(fixedKnots, fixedOrder) : clampedAtBegin(fixedKnots, fixedOrder);
+  if (clamped) {
+    const int row = atEnd ? fixedCount - 1 : 0;
+    for (int c = 0; c < count; ++c) {
+      curve.points[c] = pointAt(c, row);
+      curve.weights[c] = weightAt(c, row);
+    }
+    return curve;
+  }
+  const spline::ParamRange domain = spline::bsplineDomain(fixedKnots, fixedOrder);
+  const double t = atEnd ? domain.end : domain.begin;
+  const int span = spline::findSpan(fixedKnots, fixedOrder, t);
+  double basis[spline::kMaxOrder];
+  spline::basisFunctions(fixedKnots, span, fixedOrder, t, basis);
+  for (int c = 0; c < count; ++c) {
+    glm::dvec4 sum(0.0);
+    for (int r = 0; r < fixedOrder; ++r) {
+      const int row = span - fixedOrder + 1 + r;
+      const double w = weightAt(c, row);
+      sum += basis[r] * glm::dvec4(w * pointAt(c, row), w);
+    }
+    curve.points[c] = glm::dvec3(sum) / sum.w;
+    curve.weights[c] = sum.w;
+  }
+  return curve;
+}
+
+// A boundary curve in canonical form: knots mapped onto [0, 1], and of the two directions
+// the one whose (points, weights, knots) is lexicographically smaller. Two patches that share
+// the curve get the same canonical curve, whichever way each runs along it.
+struct CanonicalCurve {
+  NurbsCurve curve;
+  bool reversed = false;  // canonical s = 0 is the patch's end of the boundary
+};
+
+bool lexicographicallyLess(const NurbsCurve& a, const NurbsCurve& b) {
+  for (std::size_t k = 0; k < a.points.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      if (a.points[k][c] != b.points[k][c]) return a.points[k][c] < b.points[k][c];
+  if (a.weights != b.weights) return a.weights < b.weights;
+  return a.knots < b.knots;
+}
+
+CanonicalCurve canonicalize(const NurbsCurve& raw) {
+  const spline::ParamRange d = raw.domain();
+  NurbsCurve forward = raw;
+  NurbsCurve backward = raw;
+  const std::size_t n = raw.knots.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    forward.knots[k] = (raw.knots[k] - d.begin) / d.length();
+    backward.knots[k] = (d.end - raw.knots[n - 1 - k]) / d.length();
+  }
+  // The domain maps exactly onto [0, 1]: (a - a) / L = 0 and L / L = 1 in floating point.
+  std::reverse(backward.points.begin(), backward.points.end());
+  std::reverse(backward.weights.begin(), backward.weights.end());
+  if (lexicographicallyLess(backward, forward)) return {std::move(backward), true};
+  return {std::move(forward), false};
+}
+
+// Breakpoints: the distinct knot values of the domain.
+std::vector<double> breakpoints(const spline::KnotVector& knots, int order) {
+  return spline::domainBreakpoints(knots, order);
+}
+
+// Segments per knot span for a fixed resolution: `total` shared out by span length, at least
+// one each.
+std::vector<int> shareResolution(int total, const std::vector<double>& breaks) {
+  const double length = breaks.back() - breaks.front();
+  std::vector<int> counts;
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k)
+    counts.push_back(
+        std::max(1, int(std::lround(double(total) * (breaks[k + 1] - breaks[k]) / length))));
+  return counts;
+}
+
+// The largest sampled |second difference| / h^2 of `curve` over [a, b], times kSafety.
+template <class Curve>
+double sampledSecondDerivative(const Curve& curve, double a, double b) {
+  const double h = (b - a) / kSideSamples;
+  glm::dvec3 p[kSideSamples + 1];
+  for (int k = 0; k <= kSideSamples; ++k) p[k] = curve(a + (b - a) * k / kSideSamples);
+  double largest = 0.0;
+  for (int k = 1; k < kSideSamples; ++k)
+    largest = std::max(largest, glm::length(p[k + 1] - 2.0 * p[k] + p[k - 1]));
+  return kSafety * largest / (h * h);
+}
+
+// Splits [a, b] of `curve` into uniform segments whose chords stay within `tolerance` at
+// their midpoints and quarter points (or into `fixedCount` segments); returns the parameters
+// inside (a, b), ascending.
+template <class Curve>
+std::vector<double> splitSpan(const Curve& curve, double a, double b, double tolerance,
+                              double noise, int fixedCount, std::size_t cap,
+                              const std::string& name) {
+  auto uniform = [&](int n) {
+    std::vector<double> t;
+    for (int k = 1; k < n; ++k) t.push_back(a + (b - a) * (double(k) / n));
+    return t;
+  };
+  if (fixedCount > 0) return uniform(fixedCount);
+
+  const double second = sampledSecondDerivative(curve, a, b);
+  double estimate = std::ceil((b - a) * std::sqrt(second / (8.0 * tolerance)));
+  for (int attempt = 0;; ++attempt) {
+    if (!(estimate <= double(cap)))
+      throw Error(SourceLoc{name, 0, 0},
+                  "tessellating to the tolerance " + text(tolerance / kSideShare) +
+                      " needs more than the limit of " + std::to_string(cap) +
+                      " triangles; raise the tolerance");
+    const int n = std::max(1, int(estimate));
+    // Check each chord at its midpoint and quarter points.
+    double worst = 0.0;
+    glm::dvec3 start = curve(a);
+    for (int k = 0; k < n; ++k) {
+      const double t0 = a + (b - a) * (double(k) / n);
+      const double t1 = k + 1 == n ? b : a + (b - a) * (double(k + 1) / n);
+      const glm::dvec3 end = curve(t1);
+      for (double f : {0.25, 0.5, 0.75}) {
+        const glm::dvec3 chord = (1.0 - f) * start + f * end;
+        worst = std::max(worst, glm::length(curve(t0 + f * (t1 - t0)) - chord));
+      }
+      start = end;
+    }
+    if (worst <= std::max(tolerance, noise) || attempt == kMaxRefinements) return uniform(n);
+    estimate = std::ceil(n * std::clamp(1.1 * std::sqrt(worst / tolerance), 1.25, 4.0));
+  }
+}
+
+// The vertices along one cell side, ascending in the side's parameter, corners included.
+struct Side {
+  std::vector<unsigned> vertices;
+  bool collapsed = false;  // all vertices at one point (a pole)
+  int segments() const { return int(vertices.size()) - 1; }
+};
+
+// Which side of a cell a strip joins: where the strip's outer vertices lie in (u, v).
+enum class SideKind { kBottom, kTop, kLeft, kRight };
+
+class PatchTessellator {
+ public:
+  PatchTessellator(const NurbsSurface& surface, const TessellationOptions& options,
+                   std::size_t budget, const std::string& name)
+      : s_(surface), options_(options), budget_(budget), name_(name) {}
+
+  // The mesh of the patch; `boundary` receives the indices of the vertices on the patch
+  // boundary (those that welding must consider).
+  TriangleMesh run(double& maxDeviation, std::vector<unsigned>& boundary) {
+    setUp();
+    buildCorners();
+    buildSides();
+    for (int j = 0; j + 1 < int(vBreaks_.size()); ++j)
+      for (int i = 0; i + 1 < int(uBreaks_.size()); ++i) buildCell(i, j);
+    maxDeviation = maxDeviation_;
+    const double u0 = uBreaks_.front(), u1 = uBreaks_.back();
+    const double v0 = vBreaks_.front(), v1 = vBreaks_.back();
+    for (unsigned i = 0; i < params_.size(); ++i) {
+      const glm::dvec2 p = params_[i];
+      if (p.x == u0 || p.x == u1 || p.y == v0 || p.y == v1) boundary.push_back(i);
+    }
+    return toMesh();
+  }
+
+ private:
+  // Vertex table -------------------------------------------------------------------------
+
+  unsigned addVertex(const glm::dvec2& param, const glm::dvec3& position) {
+    const spline::SurfaceSample sample = spline::evaluateWithNormal(s_, param.x, param.y);
+    positions_.push_back(position);
+    normals_.push_back(sample.normal);
+    params_.push_back(param);
+    return unsigned(positions_.size() - 1);
+  }
+
+  unsigned addSurfaceVertex(const glm::dvec2& param) {
+    const spline::SurfaceSample sample = spline::evaluateWithNormal(s_, param.x, param.y);
+    positions_.push_back(sample.position);
+    normals_.push_back(sample.normal);
+    params_.push_back(param);
+    return unsigned(positions_.size() - 1);
+  }
+
+  // Set-up -------------------------------------------------------------------------------
+
+  void setUp() {
+    if (auto problem = spline::surfaceProblem(s_))
+      throw Error(SourceLoc{name_, 0, 0}, "the surface is not valid: " + *problem);
+    if (s_.orderU < 2 || s_.orderV < 2)
+      throw Error(SourceLoc{name_, 0, 0},
+                  "a surface of order 1 is not continuous and cannot be tessellated; orders "
+                  "must be at least 2");
+    uBreaks_ = breakpoints(s_.knotsU, s_.orderU);
+    vBreaks_ = breakpoints(s_.knotsV, s_.orderV);
+    const double scale = controlScale(s_);
+    noise_ = 1e-13 * scale;
+    fixed_ = options_.resolution > 0;
+    if (!fixed_ && options_.tolerance < 1e-12 * scale)
+      throw Error(SourceLoc{name_, 0, 0},
+                  "the tolerance " + text(options_.tolerance) +
+                      " is below what double precision resolves on a surface of size " +
+                      text(scale) + "; the tolerance must be at least " + text(1e-12 * scale));
+    if (fixed_) {
+      uCounts_ = shareResolution(options_.resolution, uBreaks_);
+      vCounts_ = shareResolution(options_.resolution, vBreaks_);
+      double nu = 0.0, nv = 0.0;
+      for (int n : uCounts_) nu += n;
+      for (int n : vCounts_) nv += n;
+      if (2.0 * nu * nv > double(budget_))
+        throw Error(SourceLoc{name_, 0, 0},
+                    "the resolution " + std::to_string(options_.resolution) + " gives " +
+                        text(2.0 * nu * nv) + " triangles, more than the limit of " +
+                        std::to_string(budget_) + "; lower the resolution");
+    }
+  }
+
+  // The grid of knot-line crossings. Corners of the patch come from its control points where
+  // the knots are clamped (so every patch meeting there agrees exactly); points on the
+  // boundary between corners come from the canonical boundary curves (buildSides).
+  void buildCorners() {
+    const int nu = int(uBreaks_.size());
+    const int nv = int(vBreaks_.size());
+    corners_.assign(std::size_t(nu) * nv, 0);
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) {
+        const bool boundaryU = i == 0 || i == nu - 1;
+        const bool boundaryV = j == 0 || j == nv - 1;
+        if (boundaryU || boundaryV) continue;  // set from the boundary curves
+        corner(i, j) = addSurfaceVertex(glm::dvec2(uBreaks_[i], vBreaks_[j]));
+      }
+    // The four patch corners.
+    const bool uBegin = clampedAtBegin(s_.knotsU, s_.orderU);
+    const bool uEnd = clampedAtEnd(s_.knotsU, s_.orderU);
+    const bool vBegin = clampedAtBegin(s_.knotsV, s_.orderV);
+    const bool vEnd = clampedAtEnd(s_.knotsV, s_.orderV);
+    for (int ci : {0, nu - 1})
+      for (int cj : {0, nv - 1}) {
+        const glm::dvec2 param(uBreaks_[ci], vBreaks_[cj]);
+        const bool clamped = (ci == 0 ? uBegin : uEnd) && (cj == 0 ? vBegin : vEnd);
+        if (clamped)
+          corner(ci, cj) =
+              addVertex(param, s_.point(ci == 0 ? 0 : s_.countU - 1, cj == 0 ? 0 : s_.countV - 1));
+        else
+          corner(ci, cj) = addSurfaceVertex(param);
+      }
+  }
+
+  unsigned& corner(int i, int j) { return corners_[std::size_t(j) * uBreaks_.size() + i]; }
+
+  // All cell sides: on the four boundary curves and along the inner knot lines.
+  void buildSides() {
+    const int nu = int(uBreaks_.size());
+    const int nv = int(vBreaks_.size());
+    hSides_.assign(std::size_t(nv) * (nu - 1), Side{});
+    vSides_.assign(std::size_t(nu) * (nv - 1), Side{});
+    buildBoundary(true, false);   // v = v0
+    buildBoundary(true, true);    // v = v1
+    buildBoundary(false, false);  // u = u0
+    buildBoundary(false, true);   // u = u1
+    const double tolerance = kSideShare * options_.tolerance;
+    // Inner knot lines v = const, one side per u span.
+    for (int j = 1; j + 1 < nv; ++j)
+      for (int i = 0; i + 1 < nu; ++i) {
+        const double v = vBreaks_[j];
+        auto curve = [&](double u) { return spline::evaluate(s_, u, v); };
+        const std::vector<double> inside =
+            splitSpan(curve, uBreaks_[i], uBreaks_[i + 1], tolerance, noise_,
+                      fixed_ ? uCounts_[i] : 0, budget_, name_);
+        Side& side = hSide(i, j);
+        side.vertices.push_back(corner(i, j));
+        for (double u : inside) side.vertices.push_back(addSurfaceVertex(glm::dvec2(u, v)));
+        side.vertices.push_back(corner(i + 1, j));
+      }
+    // Inner knot lines u = const, one side per v span.
+    for (int i = 1; i + 1 < nu; ++i)
+      for (int j = 0; j + 1 < nv; ++j) {
+        const double u = uBreaks_[i];
+        auto curve = [&](double v) { return spline::evaluate(s_, u, v); };
+        const std::vector<double> inside =
+            splitSpan(curve, vBreaks_[j], vBreaks_[j + 1], tolerance, noise_,
+                      fixed_ ? vCounts_[j] : 0, budget_, name_);
+        Side& side = vSide(i, j);
+        side.vertices.push_back(corner(i, j));
+        for (double v : inside) side.vertices.push_back(addSurfaceVertex(glm::dvec2(u, v)));
+        side.vertices.push_back(corner(i, j + 1));
+      }
+    for (std::vector<Side>* sides : {&hSides_, &vSides_})
+      for (Side& side : *sides) {
+        side.collapsed = true;
+        const glm::dvec3& first = positions_[side.vertices.front()];
+        for (unsigned v : side.vertices)
+          side.collapsed = side.collapsed && glm::length(positions_[v] - first) <= noise_;
+      }
+  }
+
+  Side& hSide(int i, int j) { return hSides_[std::size_t(j) * (uBreaks_.size() - 1) + i]; }
+  Side& vSide(int i, int j) { return vSides_[std::size_t(i) * (vBreaks_.size() - 1) + j]; }
+
+  // One boundary curve, split from its canonical form alone.
+  void buildBoundary(bool alongU, bool atEnd) {
+    const CanonicalCurve canonical = canonicalize(boundaryCurve(s_, alongU, atEnd));
+    const NurbsCurve& curve = canonical.curve;
+    const std::vector<double>& patchBreaks = alongU ? uBreaks_ : vBreaks_;
+    const std::vector<double> breaks = breakpoints(curve.knots, curve.order);
+    if (breaks.size() != patchBreaks.size())
+      throw Error(SourceLoc{name_, 0, 0},
+                  "the knots of the surface are too close together to tessellate; distinct "
+                  "knots must differ by more than rounding");
+    const int spans = int(breaks.size()) - 1;
+    const std::vector<int> counts =
+        fixed_ ? shareResolution(options_.resolution, breaks) : std::vector<int>(spans, 0);
+    const double fixedValue = alongU ? (atEnd ? vBreaks_.back() : vBreaks_.front())
+                                     : (atEnd ? uBreaks_.back() : uBreaks_.front());
+    const int fixedIndex = atEnd ? int((alongU ? vBreaks_ : uBreaks_).size()) - 1 : 0;
+    const double a = patchBreaks.front();
+    const double b = patchBreaks.back();
+    auto evaluateCurve = [&](double t) { return spline::evaluate(curve, t); };
+
+    // Points on the boundary at inner knots (the ends are the patch corners).
+    std::vector<unsigned> breakVertex(breaks.size());
+    for (int k = 0; k <= spans; ++k) {
+      const int patchIndex = canonical.reversed ? spans - k : k;
+      if (k == 0 || k == spans) {
+        breakVertex[k] = alongU ? corner(patchIndex, fixedIndex) : corner(fixedIndex, patchIndex);
+        continue;
+      }
+      const double t = patchBreaks[patchIndex];
+      const glm::dvec2 param = alongU ? glm::dvec2(t, fixedValue) : glm::dvec2(fixedValue, t);
+      breakVertex[k] = addVertex(param, evaluateCurve(breaks[k]));
+      (alongU ? corner(patchIndex, fixedIndex) : corner(fixedIndex, patchIndex)) = breakVertex[k];
+    }
+    for (int k = 0; k < spans; ++k) {
+      const std::vector<double> inside =
+          splitSpan(evaluateCurve, breaks[k], breaks[k + 1], kSideShare * options_.tolerance,
+                    noise_, counts[k], budget_, name_);
+      std::vector<unsigned> vertices{breakVertex[k]};
+      for (double sParam : inside) {
+        const double t = canonical.reversed ? b - sParam * (b - a) : a + sParam * (b - a);
+        const glm::dvec2 param = alongU ? glm::dvec2(t, fixedValue) : glm::dvec2(fixedValue, t);
+        vertices.push_back(addVertex(param, evaluateCurve(sParam)));
+      }
+      vertices.push_back(breakVertex[k + 1]);
+      const int patchSpan = canonical.reversed ? spans - 1 - k : k;
+      if (canonical.reversed) std::reverse(vertices.begin(), vertices.end());
+      Side& side = alongU ? hSide(patchSpan, fixedIndex) : vSide(fixedIndex, patchSpan);
+      side.vertices = std::move(vertices);
+    }
+  }
+
+  // Cells ---------------------------------------------------------------------------------
+
+  // The grid size a cell needs: from its sampled second derivatives, the interpolation error
+  // of a grid triangle with legs hu, hv is at most ((Muu + Muv) hu^2 + (Mvv + Muv) hv^2) / 8;
+  // the two terms get half the budget each.
+  std::pair<double, double> estimateGrid(double ua, double ub, double va, double vb) {
+    constexpr int n = kCellSamples;
+    glm::dvec3 p[n + 1][n + 1];
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n; ++j)
+        p[i][j] = spline::evaluate(s_, ua + (ub - ua) * i / n, va + (vb - va) * j / n);
+    const double hu = (ub - ua) / n;
+    const double hv = (vb - va) / n;
+    double muu = 0.0, mvv = 0.0, muv = 0.0;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n; ++j) {
+        if (i > 0 && i < n)
+          muu = std::max(muu, glm::length(p[i + 1][j] - 2.0 * p[i][j] + p[i - 1][j]));
+        if (j > 0 && j < n)
+          mvv = std::max(mvv, glm::length(p[i][j + 1] - 2.0 * p[i][j] + p[i][j - 1]));
+        if (i < n && j < n)
+          muv = std::max(muv, glm::length(p[i + 1][j + 1] - p[i + 1][j] - p[i][j + 1] + p[i][j]));
+      }
+    muu *= kSafety / (hu * hu);
+    mvv *= kSafety / (hv * hv);
+    muv *= kSafety / (hu * hv);
+    const double budget = 8.0 * kInteriorShare * options_.tolerance;
+    const double a = muu + muv;
+    const double b = mvv + muv;
+    // Balanced split, then the direction that needs fewer segments gives its slack to the other.
+    const double lu = ub - ua;
+    const double lv = vb - va;
+    double nu = std::max(1.0, std::ceil(lu * std::sqrt(a / (0.5 * budget))));
+    double nv = std::max(1.0, std::ceil(lv * std::sqrt(b / (0.5 * budget))));
+    if (nu <= nv) {
+      const double slack = budget - a * (lu / nu) * (lu / nu);
+      if (b > 0.0 && slack > 0.0) nv = std::max(1.0, std::ceil(lv * std::sqrt(b / slack)));
+    } else {
+      const double slack = budget - b * (lv / nv) * (lv / nv);
+      if (a > 0.0 && slack > 0.0) nu = std::max(1.0, std::ceil(lu * std::sqrt(a / slack)));
+    }
+    return {nu, nv};
+  }
+
+  void buildCell(int i, int j) {
+    const double ua = uBreaks_[i], ub = uBreaks_[i + 1];
+    const double va = vBreaks_[j], vb = vBreaks_[j + 1];
+    const Side& bottom = hSide(i, j);
+    const Side& top = hSide(i, j + 1);
+    const Side& left = vSide(i, j);
+    const Side& right = vSide(i + 1, j);
+
+    double nu, nv;
+    if (fixed_) {
+      nu = uCounts_[i];
+      nv = vCounts_[j];
+    } else {
+      std::tie(nu, nv) = estimateGrid(ua, ub, va, vb);
+      // Where both opposite sides agree and the estimate is not finer, take their count: the
+      // cell is then a plain grid.
+      if (bottom.segments() == top.segments() && nu <= bottom.segments()) nu = bottom.segments();
+      if (left.segments() == right.segments() && nv <= left.segments()) nv = left.segments();
+    }
+    const std::size_t vertexMark = positions_.size();
+    const std::size_t triangleMark = triangles_.size();
+    double previous = HUGE_VAL;
+    for (int attempt = 0;; ++attempt) {
+      if (!(2.0 * (nu + 1) * (nv + 1) + double(triangles_.size()) <= double(budget_)))
+        throw Error(SourceLoc{name_, 0, 0},
+                    fixed_ ? "the resolution " + std::to_string(options_.resolution) +
+                                 " needs more than the limit of " + std::to_string(budget_) +
+                                 " triangles; lower the resolution"
+                           : "tessellating to the tolerance " + text(options_.tolerance) +
+                                 " needs more than the limit of " + std::to_string(budget_) +
+                                 " triangles; raise the tolerance");
+      const int iu = int(nu);
+      const int iv = int(nv);
+      if (iu == bottom.segments() && iu == top.segments() && iv == left.segments() &&
+          iv == right.segments())
+        plainGrid(ua, ub, va, vb, iu, iv, bottom, top, left, right);
+      else
+        stitchedGrid(ua, ub, va, vb, std::max(iu, 2), std::max(iv, 2), bottom, top, left, right);
+
+      double worst = 0.0;
+      for (std::size_t t = triangleMark; t < triangles_.size(); ++t)
+        worst = std::max(worst, deviation(triangles_[t]));
+      // Done when within the tolerance; given up when refining stopped helping (a deviation
+      // that is not interpolation error) or after kMaxRefinements.
+      if (fixed_ || worst <= std::max(options_.tolerance, noise_) || attempt == kMaxRefinements ||
+          worst > 0.95 * previous) {
+        maxDeviation_ = std::max(maxDeviation_, worst);
+        return;
+      }
+      previous = worst;
+      // Too coarse: throw this cell's interior away and try a finer grid.
+      positions_.resize(vertexMark);
+      normals_.resize(vertexMark);
+      params_.resize(vertexMark);
+      triangles_.resize(triangleMark);
+      const double factor =
+          std::clamp(1.05 * std::sqrt(worst / (kInteriorShare * options_.tolerance)), 1.25, 4.0);
+      nu = std::max(2.0, std::ceil(std::max(nu, 2.0) * factor));
+      nv = std::max(2.0, std::ceil(std::max(nv, 2.0) * factor));
+    }
+  }
+
+  // Counter-clockwise in (u, v), so du x dv is the normal's side; of the two diagonals of a
+  // quad the shorter one.
+  void addQuad(unsigned v00, unsigned v10, unsigned v11, unsigned v01) {
+    const double d0 = glm::length(positions_[v11] - positions_[v00]);
+    const double d1 = glm::length(positions_[v01] - positions_[v10]);
+    if (d0 <= d1) {
+      triangles_.push_back(glm::uvec3(v00, v10, v11));
+      triangles_.push_back(glm::uvec3(v00, v11, v01));
+    } else {
+      triangles_.push_back(glm::uvec3(v00, v10, v01));
+      triangles_.push_back(glm::uvec3(v10, v11, v01));
+    }
+  }
+
+  // A cell whose grid has exactly the side vertices on its boundary.
+  void plainGrid(double ua, double ub, double va, double vb, int nu, int nv, const Side& bottom,
+                 const Side& top, const Side& left, const Side& right) {
+    std::vector<unsigned> grid(std::size_t(nu + 1) * (nv + 1));
+    auto at = [&](int i, int j) -> unsigned& { return grid[std::size_t(j) * (nu + 1) + i]; };
+    for (int i = 0; i <= nu; ++i) {
+      at(i, 0) = bottom.vertices[i];
+      at(i, nv) = top.vertices[i];
+    }
+    for (int j = 0; j <= nv; ++j) {
+      at(0, j) = left.vertices[j];
+      at(nu, j) = right.vertices[j];
+    }
+    for (int j = 1; j < nv; ++j)
+      for (int i = 1; i < nu; ++i)
+        at(i, j) = addSurfaceVertex(
+            glm::dvec2(ua + (ub - ua) * (double(i) / nu), va + (vb - va) * (double(j) / nv)));
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) addQuad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+  }
+
+  // A cell with an inner grid of (nu - 1) x (nv - 1) vertices, joined to the sides by strips.
+  void stitchedGrid(double ua, double ub, double va, double vb, int nu, int nv, const Side& bottom,
+                    const Side& top, const Side& left, const Side& right) {
+    const int cu = nu - 1;  // inner vertices along u
+    const int cv = nv - 1;
+    std::vector<unsigned> inner(std::size_t(cu) * cv);
+    auto at = [&](int i, int j) -> unsigned& { return inner[std::size_t(j) * cu + i]; };
+    for (int j = 0; j < cv; ++j)
+      for (int i = 0; i < cu; ++i)
+        at(i, j) = addSurfaceVertex(glm::dvec2(ua + (ub - ua) * (double(i + 1) / nu),
+                                               va + (vb - va) * (double(j + 1) / nv)));
+    for (int j = 0; j + 1 < cv; ++j)
+      for (int i = 0; i + 1 < cu; ++i)
+        addQuad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+
+    std::vector<unsigned> row;
+    auto innerRow = [&](int j) {
+      row.clear();
+      for (int i = 0; i < cu; ++i) row.push_back(at(i, j));
+      return row;
+    };
+    auto innerColumn = [&](int i) {
+      row.clear();
+      for (int j = 0; j < cv; ++j) row.push_back(at(i, j));
+      return row;
+    };
+    stitch(bottom, innerRow(0), SideKind::kBottom, va);
+    stitch(top, innerRow(cv - 1), SideKind::kTop, vb);
+    stitch(left, innerColumn(0), SideKind::kLeft, ua);
+    stitch(right, innerColumn(cu - 1), SideKind::kRight, ub);
+  }
+
+  // Triangulates the strip between an outer (side) and an inner vertex sequence, both
+  // ascending along the strip, using every vertex of both; each step closes the diagonal
+  // shorter in the parameters. Top and left strips wind the other way (the inside lies the other
+  // way). A collapsed side (a pole) becomes a fan whose every triangle has its own copy of the
+  // pole, placed in (u, v) under the middle of the triangle's inner edge: at a pole every u (or v)
+  // is the same point, and this choice keeps the triangle's parameters, hence its measured
+  // deviation and its texture coordinates, close to the surface it stands for.
+  void stitch(const Side& side, const std::vector<unsigned>& inner, SideKind kind, double fixed) {
+    const std::vector<unsigned>& outer = side.vertices;
+    const bool flip = kind == SideKind::kTop || kind == SideKind::kLeft;
+    auto emit = [&](unsigned a, unsigned b, unsigned c) {
+      triangles_.push_back(flip ? glm::uvec3(a, c, b) : glm::uvec3(a, b, c));
+    };
+    if (side.collapsed) {
+      const glm::dvec3 pole = positions_[outer.front()];
+      for (std::size_t j = 0; j + 1 < inner.size(); ++j) {
+        const glm::dvec2 mid = 0.5 * (params_[inner[j]] + params_[inner[j + 1]]);
+        const bool alongU = kind == SideKind::kBottom || kind == SideKind::kTop;
+        const unsigned apex =
+            addVertex(alongU ? glm::dvec2(mid.x, fixed) : glm::dvec2(fixed, mid.y), pole);
+        emit(apex, inner[j + 1], inner[j]);
+      }
+      // The triangles with two corners on the side would have no area: there are none.
+      return;
+    }
+    // The parameter along the strip: both diagonals cross it alike, so the shorter diagonal
+    // in (u, v) is the one that keeps the triangles local in the parameters, whatever the
+    // stretch of the surface.
+    const bool alongU = kind == SideKind::kBottom || kind == SideKind::kTop;
+    auto along = [&](unsigned vertex) { return alongU ? params_[vertex].x : params_[vertex].y; };
+    std::size_t i = 0, j = 0;
+    const std::size_t lastOuter = outer.size() - 1;
+    const std::size_t lastInner = inner.size() - 1;
+    while (i < lastOuter || j < lastInner) {
+      bool advanceOuter;
+      if (i == lastOuter)
+        advanceOuter = false;
+      else if (j == lastInner)
+        advanceOuter = true;
+      else
+        advanceOuter = std::abs(along(outer[i + 1]) - along(inner[j])) <=
+                       std::abs(along(outer[i]) - along(inner[j + 1]));
+      if (advanceOuter) {
+        emit(outer[i], outer[i + 1], inner[j]);
+        ++i;
+      } else {
+        emit(outer[i], inner[j + 1], inner[j]);
+        ++j;
+      }
+    }
+  }
+
+  double deviation(const glm::uvec3& t) const {
+    const glm::dvec3 p[3] = {positions_[t.x], positions_[t.y], positions_[t.z]};
+    const glm::dvec2 q[3] = {params_[t.x], params_[t.y], params_[t.z]};
+    return triangleDeviation(s_, p, q);
+  }
+
+  TriangleMesh toMesh() {
+    TriangleMesh mesh;
+    mesh.name = name_;
+    const double u0 = uBreaks_.front(), u1 = uBreaks_.back();
+    const double v0 = vBreaks_.front(), v1 = vBreaks_.back();
+    mesh.uvs.reserve(params_.size());
+    for (const glm::dvec2& p : params_)
+      mesh.uvs.push_back(glm::dvec2(std::clamp((p.x - u0) / (u1 - u0), 0.0, 1.0),
+                                    std::clamp((p.y - v0) / (v1 - v0), 0.0, 1.0)));
+    mesh.positions = std::move(positions_);
+    mesh.normals = std::move(normals_);
+    mesh.triangles = std::move(triangles_);
+    return mesh;
+  }
+
+  const NurbsSurface& s_;
+  const TessellationOptions& options_;
+  std::size_t budget_;
+  std::string name_;
+  bool fixed_ = false;
+  double noise_ = 0.0;
+  std::vector<double> uBreaks_, vBreaks_;
+  std::vector<int> uCounts_, vCounts_;
+  std::vector<unsigned> corners_;
+  std::vector<Side> hSides_, vSides_;
+  std::vector<glm::dvec3> positions_, normals_;
+  std::vector<glm::dvec2> params_;
+  std::vector<glm::uvec3> triangles_;
+  double maxDeviation_ = 0.0;
+};
+
+}  // namespace
+
+std::optional<std::string> optionsProblem(const TessellationOptions& options) {
+  const bool adaptive = options.tolerance != 0.0;
+  const bool fixed = options.resolution != 0;
+  if (adaptive == fixed)
+    return "give either a tolerance (adaptive) or a resolution (fixed grid), not " +
+           std::string(adaptive ? "both" : "neither");
+  if (adaptive && !(std::isfinite(options.tolerance) && options.tolerance > 0.0))
+    return "the tolerance is " + text(options.tolerance) + "; it must be finite and > 0";
+  if (fixed && options.resolution < 1)
+    return "the resolution is " + std::to_string(options.resolution) + "; it must be >= 1";
+  if (options.maxTriangles < 1) return "the triangle limit must be at least 1";
+  return std::nullopt;
+}
+
+double triangleDeviation(const NurbsSurface& surface, const glm::dvec3 (&positions)[3],
+                         const glm::dvec2 (&params)[3]) {
+  static constexpr double kWeights[4][3] = {
+      {0.5, 0.5, 0.0}, {0.0, 0.5, 0.5}, {0.5, 0.0, 0.5}, {1.0 / 3, 1.0 / 3, 1.0 / 3}};
+  double worst = 0.0;
+  for (const auto& w : kWeights) {
+    const glm::dvec3 p = w[0] * positions[0] + w[1] * positions[1] + w[2] * positions[2];
+    const glm::dvec2 q = w[0] * params[0] + w[1] * params[1] + w[2] * params[2];
+    worst = std::max(worst, glm::length(spline::evaluate(surface, q.x, q.y) - p));
+  }
+  return worst;
+}
+
+Tessellation tessellate(const spline::NurbsSurface& surface, const TessellationOptions& options,
+                        const std::string& name) {
+  return tessellate(std::span<const spline::NurbsSurface>(&surface, 1), options, name);
+}
+
+Tessellation tessellate(std::span<const spline::NurbsSurface> patches,
+                        const TessellationOptions& options, const std::string& name) {
+  if (auto problem = optionsProblem(options)) throw Error(SourceLoc{name, 0, 0}, *problem);
+  Tessellation result;
+  result.mesh.name = name;
+  std::vector<unsigned> boundary;
+  for (std::size_t k = 0; k < patches.size(); ++k) {
+    const std::string patchName =
+        patches.size() == 1 ? name : name + " (patch " + std::to_string(k) + ")";
+    const std::size_t budget = options.maxTriangles - result.mesh.triangles.size();
+    double deviation = 0.0;
+    std::vector<unsigned> partBoundary;
+    TriangleMesh part =
+        PatchTessellator(patches[k], options, budget, patchName).run(deviation, partBoundary);
+    result.maxDeviation = std::max(result.maxDeviation, deviation);
+    const unsigned offset = unsigned(result.mesh.positions.size());
+    for (unsigned i : partBoundary) boundary.push_back(offset + i);
+    appendMesh(result.mesh, part);
+  }
+  result.mesh.name = name;
+  // Shared boundaries to shared positions, then drop what collapsed (the poles).
+  weldVertices(result.mesh, defaultWeldEpsilon(result.mesh), boundary);
+  removeDegenerateTriangles(result.mesh);
+  if (auto problem = meshProblem(result.mesh))
+    throw Error(SourceLoc{name, 0, 0},
+                "internal error: the tessellation is not valid: " + *problem);
+  return result;
+}
+
+}  // namespace flypath::geometry

@@ -1,0 +1,86 @@
+#pragma once
+
+// Tessellation of NURBS surface patches into triangles: adaptive to a tolerance, or a fixed
+// grid; crack-free where patches share a boundary curve.
+//
+// Deviation. The deviation of a triangle is measured at its three edge midpoints and its
+// centroid: at each, the distance between the point of the triangle and the exact surface
+// point S(u, v) at the same barycentric blend of the corners' (u, v). This is an upper bound
+// on the distance from those triangle points to the surface (the closest surface point is
+// no farther), so "deviation <= tolerance" is conservative; it also counts the stretch of
+// the parameterization, so unevenly parameterized flat regions get a few more triangles.
+//
+// Design. Each patch is cut along its knot lines into cells, one polynomial (or rational)
+// piece each. Every cell side is subdivided from the curve it lies on alone: a side on the
+// patch boundary from the boundary curve, put into a canonical form first (orientation and
+// parameter range normalized), so that two patches whose boundaries are the same NURBS curve
+// (same control points and weights, proportional knots, either direction) produce the same
+// vertices there; a side inside the patch from its iso-parameter curve, once, for both
+// cells. A side is split uniformly within its knot span into as many segments as its
+// sampled second derivative needs for 0.3 of the tolerance (the strips next to it inherit
+// about its chord error), then checked at the segment midpoints and quarter points and split
+// further if needed. Each cell's interior is a
+// uniform grid chosen from the cell's sampled second derivatives; where the grid does not
+// meet the side vertices it is inset by one row and joined to them by a strip that uses
+// every side vertex, so no triangle edge ends in the middle of another (no T-junctions).
+// Every triangle is then measured; a cell whose triangles exceed the tolerance is rebuilt
+// with a finer grid (at most 8 times, and not once refining stops helping: then the
+// measured excess shows in maxDeviation rather than being hidden). At a collapsed side (a
+// pole) the strip is a fan whose triangles each get their own copy of the pole vertex, at
+// the (u, v) under the middle of the opposite edge, so texture coordinates and the measured
+// deviation stay sound there.
+//
+// Limits. Shared boundaries must be the same NURBS curve (weights equal, not merely
+// proportional); a C0 knot line inside one patch gets the normals of the span before it (no
+// split vertices); grids are uniform within a knot span, so a strongly uneven
+// parameterization (rational patches) costs extra triangles. The patches are finally welded
+// (defaultWeldEpsilon) so shared boundaries have bitwise identical positions, and degenerate
+// triangles (the collapsed ones at poles) are removed.
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "geometry/triangle_mesh.h"
+#include "spline/nurbs_surface.h"
+
+namespace flypath::geometry {
+
+struct TessellationOptions {
+  // > 0: adaptive; the largest deviation allowed, in the surface's units.
+  double tolerance = 0.0;
+  // > 0: a fixed grid of this many segments along u and along v over each patch's domain,
+  // shared out among the knot spans by their parameter length (at least one each).
+  int resolution = 0;
+  // More triangles than this (over all patches) is an error rather than a long wait or an
+  // exhausted memory.
+  std::size_t maxTriangles = 20'000'000;
+};
+
+// Why `options` cannot be used, or nothing: exactly one of tolerance and resolution must be
+// given (> 0), the tolerance finite, maxTriangles at least 1.
+std::optional<std::string> optionsProblem(const TessellationOptions& options);
+
+struct Tessellation {
+  TriangleMesh mesh;          // texture coordinates (u, v) normalized to [0, 1] per patch
+  double maxDeviation = 0.0;  // the largest measured deviation of any triangle (see above)
+};
+
+// Tessellates one patch, or a model of several patches welded into one mesh. Throws
+// flypath::Error if the options are unusable (optionsProblem), a surface is not valid
+// (spline::surfaceProblem) or of order 1 (discontinuous), the tolerance is below what double
+// precision resolves on the patch (1e-12 of its size), or the result would have more than
+// options.maxTriangles triangles. The mesh passes meshProblem. `name` names the mesh and the
+// errors.
+Tessellation tessellate(const spline::NurbsSurface& surface, const TessellationOptions& options,
+                        const std::string& name = {});
+Tessellation tessellate(std::span<const spline::NurbsSurface> patches,
+                        const TessellationOptions& options, const std::string& name = {});
+
+// The deviation of one triangle against `surface` as defined above; `params` are the domain
+// parameters (u, v) of its corners.
+double triangleDeviation(const spline::NurbsSurface& surface, const glm::dvec3 (&positions)[3],
+                         const glm::dvec2 (&params)[3]);
+
+}  // namespace flypath::geometry

@@ -1,0 +1,17 @@
+if(FLYPATH_BUILD_TESTS)
+  flypath_add_test(geometry_test
+    SOURCES
+      mesh_import_test.cpp
+      mesh_welding_test.cpp
+      mesh_writer_test.cpp
+      nurbs_shapes_test.cpp
+      primitives_test.cpp
+      surface_tessellator_test.cpp
+      triangle_mesh_test.cpp
+    LIBS flypath_geometry)
+endif()
+if(FLYPATH_BUILD_BENCHMARKS)
+  flypath_add_benchmark(geometry_benchmark
+    SOURCES geometry_benchmark.cpp
+    LIBS flypath_geometry)
+endif()

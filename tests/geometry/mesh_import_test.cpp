@@ -1,0 +1,201 @@
+#include "geometry/mesh_import.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace flypath::geometry {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The shared test models (never copied into the repository); tests that need them skip
+// where they are absent.
+fs::path sharedData() {
+  return fs::path(FLYPATH_SHARED_DIR) / "data";
+}
+
+#define REQUIRE_SHARED_DATA()                                                   \
+  if (!fs::is_directory(sharedData()))                                          \
+  GTEST_SKIP() << "the shared test models are not at " << sharedData().string() \
+               << " (FLYPATH_SHARED_DIR); skipping"
+
+std::string errorText(const fs::path& file, const SourceLoc& where = {}) {
+  try {
+    importMesh(file, where);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// The header's face count, and the number of distinct vertices the faces use, of an ASCII
+// PLY file: the reference for what the importer must produce.
+struct PlyCounts {
+  std::size_t headerVertices = 0;
+  std::size_t headerFaces = 0;
+  std::size_t usedVertices = 0;
+};
+
+PlyCounts readAsciiPlyCounts(const fs::path& file) {
+  std::ifstream in(file);
+  PlyCounts counts;
+  std::string line;
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream words(line);
+    std::string a, b;
+    std::size_t n = 0;
+    if (words >> a >> b >> n && a == "element")
+      (b == "vertex" ? counts.headerVertices : counts.headerFaces) = n;
+  }
+  for (std::size_t i = 0; i < counts.headerVertices; ++i) std::getline(in, line);
+  std::set<std::size_t> used;
+  for (std::size_t f = 0; f < counts.headerFaces; ++f) {
+    std::size_t n = 0, index = 0;
+    in >> n;
+    for (std::size_t k = 0; k < n; ++k) {
+      in >> index;
+      used.insert(index);
+    }
+  }
+  counts.usedVertices = used.size();
+  return counts;
+}
+
+TEST(MeshImport, StanfordBunnyPlyHasTheTrianglesOfItsHeader) {
+  REQUIRE_SHARED_DATA();
+  const fs::path file = sharedData() / "meshes" / "bun_zipper.ply";
+  const PlyCounts expected = readAsciiPlyCounts(file);
+  ASSERT_EQ(expected.headerVertices, 35947u);
+  ASSERT_EQ(expected.headerFaces, 69451u);
+  const ImportedMesh bunny = importMesh(file);
+  EXPECT_EQ(bunny.mesh.name, "bun_zipper");
+  EXPECT_EQ(bunny.mesh.triangleCount(), expected.headerFaces);
+  // Vertices no face uses are not kept.
+  EXPECT_EQ(bunny.mesh.vertexCount(), expected.usedVertices);
+  EXPECT_FALSE(meshProblem(bunny.mesh)) << *meshProblem(bunny.mesh);
+  EXPECT_EQ(bunny.mesh.normals.size(), bunny.mesh.vertexCount());  // generated
+  EXPECT_EQ(bunny.repair.removedTriangles, 0u);
+}
+
+TEST(MeshImport, StanfordBunnyObjMatchesThePly) {
+  REQUIRE_SHARED_DATA();
+  const ImportedMesh obj = importMesh(sharedData() / "meshes" / "stanford-bunny.obj");
+  std::ifstream in(sharedData() / "meshes" / "stanford-bunny.obj");
+  std::size_t faces = 0;
+  for (std::string line; std::getline(in, line);) faces += line.rfind("f ", 0) == 0;
+  EXPECT_EQ(obj.mesh.triangleCount(), faces);
+  EXPECT_EQ(obj.mesh.triangleCount(), 69451u);
+  EXPECT_FALSE(meshProblem(obj.mesh));
+}
+
+TEST(MeshImport, QuadsAreTriangulatedAndTextureCoordinatesKept) {
+  REQUIRE_SHARED_DATA();
+  const ImportedMesh quads = importMesh(sharedData() / "meshes" / "spot_quadrangulated.obj");
+  const ImportedMesh triangles = importMesh(sharedData() / "meshes" / "spot_triangulated.obj");
+  EXPECT_EQ(quads.mesh.triangleCount(), triangles.mesh.triangleCount());
+  EXPECT_EQ(quads.mesh.uvs.size(), quads.mesh.vertexCount());
+  // The Cornell box: 18 faces (quads, some as two triangles already) make 36 triangles.
+  const ImportedMesh box = importMesh(sharedData() / "cornell" / "cornell_box.obj");
+  EXPECT_EQ(box.mesh.triangleCount(), 36u);
+  EXPECT_FALSE(meshProblem(box.mesh));
+}
+
+// Every file of the edge-case collection either loads as a valid mesh or gives a
+// flypath::Error; nothing crashes and nothing invalid comes through.
+TEST(MeshImport, MalformedFilesGiveErrorsWithoutCrashing) {
+  REQUIRE_SHARED_DATA();
+  int loaded = 0, rejected = 0;
+  for (const char* folder : {"obj", "ply"})
+    for (const fs::directory_entry& entry :
+         fs::directory_iterator(sharedData() / "edge_cases" / folder)) {
+      try {
+        const ImportedMesh m = importMesh(entry.path());
+        EXPECT_FALSE(meshProblem(m.mesh)) << entry.path() << ": " << *meshProblem(m.mesh);
+        EXPECT_GT(m.mesh.triangleCount(), 0u) << entry.path();
+        ++loaded;
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(entry.path().string()), std::string::npos) << e.what();
+        ++rejected;
+      }
+    }
+  EXPECT_GT(loaded, 10);
+  EXPECT_GT(rejected, 5);
+
+  const fs::path objects = sharedData() / "edge_cases" / "obj";
+  // NaN and infinite vertices never reach the mesh: their triangles are dropped.
+  const ImportedMesh nan = importMesh(objects / "test-nan.obj");
+  EXPECT_EQ(nan.repair.removedTriangles, 2u);
+  EXPECT_EQ(errorText(objects / "draco_inf_nan.obj"),
+            (objects / "draco_inf_nan.obj").string() + ": error: the mesh file '" +
+                (objects / "draco_inf_nan.obj").string() +
+                "' holds no valid triangle: all 1 are degenerate or have non-finite vertices");
+  EXPECT_NE(errorText(objects / "issue-140-zero-face-idx.obj").find("cannot load the mesh file"),
+            std::string::npos);
+  EXPECT_NE(errorText(objects / "points-prim.obj").find("cannot load the mesh file"),
+            std::string::npos);
+}
+
+TEST(MeshImport, MissingAndUnreadableFilesAreClearErrors) {
+  const fs::path folder = fs::temp_directory_path() / "flypath_mesh_import_test";
+  fs::create_directories(folder);
+  const SourceLoc where{"scene.yaml", 12, 9};
+  EXPECT_EQ(errorText(folder / "missing.obj", where),
+            "scene.yaml:12:9: error: the mesh file '" + (folder / "missing.obj").string() +
+                "' does not exist; mesh paths are relative to the scene file");
+  EXPECT_EQ(errorText(folder, where), "scene.yaml:12:9: error: the mesh file '" + folder.string() +
+                                          "' is not a regular file (a folder?)");
+  std::ofstream(folder / "model.stl") << "solid x\nendsolid x\n";
+  EXPECT_NE(errorText(folder / "model.stl")
+                .find("has the extension '.stl'; mesh files must be one of .obj, .ply"),
+            std::string::npos);
+  std::ofstream(folder / "garbage.ply") << "this is not a ply file\n";
+  EXPECT_NE(errorText(folder / "garbage.ply").find("cannot load the mesh file"), std::string::npos);
+  std::ofstream(folder / "empty.obj") << "";
+  EXPECT_NE(errorText(folder / "empty.obj"), "no error");
+  fs::remove_all(folder);
+}
+
+TEST(MeshImport, PathsAreRelativeToTheSceneFile) {
+  EXPECT_EQ(resolveMeshPath("scenes/demo/scene.yaml", "meshes/bunny.ply"),
+            fs::path("scenes/demo/meshes/bunny.ply"));
+  EXPECT_EQ(resolveMeshPath("scene.yaml", "bunny.ply"), fs::path("bunny.ply"));
+  EXPECT_EQ(resolveMeshPath("scenes/scene.yaml", "/data/bunny.ply"), fs::path("/data/bunny.ply"));
+}
+
+// A minimal glTF 2.0 file with one triangle in an embedded buffer.
+TEST(MeshImport, GltfLoadsWhereAssimpReadsIt) {
+  const std::vector<std::string> extensions = importableExtensions();
+  if (std::find(extensions.begin(), extensions.end(), ".gltf") == extensions.end())
+    GTEST_SKIP() << "this Assimp reads no glTF";
+  const fs::path file = fs::temp_directory_path() / "flypath_triangle_test.gltf";
+  // Three float positions (0,0,0) (1,0,0) (0,1,0) then indices 0 1 2 as uint16 (+ padding).
+  std::ofstream(file) << R"({
+  "asset": {"version": "2.0"},
+  "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+  "buffers": [{"byteLength": 44, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA="}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                  {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                 "min": [0, 0, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]
+})";
+  const ImportedMesh m = importMesh(file);
+  fs::remove(file);
+  ASSERT_EQ(m.mesh.triangleCount(), 1u);
+  ASSERT_EQ(m.mesh.vertexCount(), 3u);
+  std::set<std::pair<double, double>> corners;
+  for (const glm::dvec3& p : m.mesh.positions) corners.insert({p.x, p.y});
+  EXPECT_EQ(corners, (std::set<std::pair<double, double>>{{0, 0}, {1, 0}, {0, 1}}));
+  EXPECT_NEAR(std::abs(m.mesh.normals[0].z), 1.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace flypath::geometry
