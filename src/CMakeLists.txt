@@ -4,3 +4,6 @@
 add_subdirectory(core)
 add_subdirectory(spline)
 add_subdirectory(geometry)
+add_subdirectory(path)
+add_subdirectory(parse)
+add_subdirectory(app)

@@ -22,3 +22,6 @@ endfunction()
 
 add_subdirectory(spline)
 add_subdirectory(geometry)
+add_subdirectory(path)
+add_subdirectory(parse)
+add_subdirectory(app)

@@ -1,0 +1,24 @@
+# A cubic open B-spline flythrough: the standard knot vector makes the camera start at the
+# first control point and end at the last; it moves at constant speed along the curve and
+# looks along its velocity.
+description: Cubic B-spline flythrough over the demo scene
+fps: 24
+duration: 6
+curve:
+  type: bspline
+  order: 4
+  knots: standard
+  points:
+    - [-14, -10, 3]
+    - [-6, -12, 2.5]
+    - [4, -9, 2]
+    - [10, -2, 2.5]
+    - [8, 6, 3.5]
+    - [0, 9, 4]
+    - [-8, 6, 3]
+timing: arclength
+easing: in_out
+camera:
+  fov: 50
+  up: [0, 0, 1]
+  look: velocity

@@ -1,0 +1,13 @@
+#pragma once
+
+// The subcommands of `flypath`. Each registers its options on the CLI and runs as the CLI's
+// callback; errors leave as flypath::Error for main() to print.
+
+#include <CLI/CLI.hpp>
+
+namespace flypath::app {
+
+void registerSampleCommand(CLI::App& app);
+void registerCheckCommand(CLI::App& app);
+
+}  // namespace flypath::app

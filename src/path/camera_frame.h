@@ -1,0 +1,32 @@
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace flypath::path {
+
+// The camera at one frame of a path.
+struct CameraFrame {
+  int frame = 0;             // 0-based frame number
+  double timeSeconds = 0.0;  // frame / fps
+  double t = 0.0;            // curve parameter
+  double s = 0.0;            // arc length from the start of the curve
+  glm::dvec3 position{0.0};
+  glm::dvec3 gaze{1.0, 0.0, 0.0};    // unit, where the camera looks
+  glm::dvec3 up{0.0, 0.0, 1.0};      // unit, orthogonal to gaze
+  glm::dvec3 right{0.0, -1.0, 0.0};  // gaze x up
+  double speed = 0.0;                // |dp/dtime|, scene units per second
+  // The velocity vanished here and the gaze is its limit direction (see frame_sampler.h).
+  bool velocityFallback = false;
+  // The up vector is not level: the gaze was near the world up axis, so the up was carried
+  // over from the previous frame (rotation-minimizing), or it is still rolling back to level
+  // after such a stretch.
+  bool nearVertical = false;
+};
+
+// The camera-to-world transform: camera space is right-handed with x to the right, y up and
+// the camera looking down -z (the OpenGL convention; OpenEXR's worldtocamera looks down +z and is
+// written with z flipped, see image/image_writer.h); the origin is the camera.
+glm::dmat4 worldFromCamera(const CameraFrame& frame);
+
+}  // namespace flypath::path

@@ -1,0 +1,178 @@
+#include "path/frame_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include <glm/geometric.hpp>
+
+#include "core/error.h"
+#include "path/up_vector.h"
+#include "spline/number_text.h"
+
+namespace flypath::path {
+
+namespace {
+
+// The largest distance between control points: the curve's scale, for relative thresholds.
+double controlExtent(const std::vector<glm::dvec3>& points) {
+  glm::dvec3 lo = points.front();
+  glm::dvec3 hi = points.front();
+  for (const glm::dvec3& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  return glm::length(hi - lo);
+}
+
+// The unit direction of the first derivative of order >= 1 that does not vanish at t, taken
+// on the polynomial piece on `side` (+1 right, -1 left) of t; nothing if all vanish there.
+std::optional<glm::dvec3> limitDirection(const PathCurve& curve, double t, double side,
+                                         double speedScale) {
+  const spline::ParamRange domain = curve.domain();
+  const double range = domain.length();
+  // A step far below any knot spacing that matters, but enough to land in the neighbouring
+  // piece when t sits on a knot.
+  const double probe = std::clamp(t + side * 1e-12 * range, domain.begin, domain.end);
+  const int maxOrder = std::max(curve.order() - 1, 1) + 2;  // rational curves go on
+  const std::vector<glm::dvec3> derivatives = curve.derivativesUpTo(probe, maxOrder);
+  double scale = speedScale;
+  for (int k = 1; k <= maxOrder; ++k) {
+    const double magnitude = glm::length(derivatives[k]);
+    if (magnitude > 1e-9 * scale) {
+      const double sign = (side < 0 && k % 2 == 0) ? -1.0 : 1.0;
+      return sign * derivatives[k] / magnitude;
+    }
+    scale /= range;  // d^k p / dt^k scales as length / range^k
+  }
+  return std::nullopt;
+}
+
+struct Progress {
+  double t = 0.0;
+  double s = 0.0;
+  double speed = 0.0;
+};
+
+}  // namespace
+
+SampledPath samplePath(const CameraPath& path) {
+  const PathCurve& curve = path.curve;
+  const spline::ParamRange domain = curve.domain();
+  const spline::ArcLengthTable arcLength = curve.arcLengthTable();
+  const double length = arcLength.length();
+  const double extent = controlExtent(curve.controlPoints());
+  const double tiny = 1e-12 * std::max(extent, 1.0);
+  if (!(length > tiny))
+    throw Error(path.source.curve,
+                extent > tiny
+                    ? "the curve has zero length: it stands still at its control points and "
+                      "jumps between them (order 1, or knots repeated order times); a camera "
+                      "path must move"
+                    : "the curve has zero length (its control points coincide); a camera path "
+                      "must move");
+
+  const int frameCount = path.frameCount;
+  const double duration = path.durationSeconds();
+  const double speedScale = length / domain.length();  // typical |dp/dt|
+  const double maxLevellingTurn = kLevellingDegreesPerSecond * std::numbers::pi / 180.0 / path.fps;
+  SampledPath result;
+  result.frames.reserve(static_cast<size_t>(frameCount));
+  int spanHint = -1;
+  glm::dvec3 previousGaze(0.0);
+  glm::dvec3 previousUp(0.0);  // before roll
+
+  for (int f = 0; f < frameCount; ++f) {
+    CameraFrame frame;
+    frame.frame = f;
+    frame.timeSeconds = f / path.fps;
+    // Progress x in [0, 1], exact at both ends.
+    const double x = (f == frameCount - 1) ? 1.0 : static_cast<double>(f) / (frameCount - 1);
+    const double eased = ease(path.easing, x);
+    const double slope = easeSlope(path.easing, x) / duration;  // d(eased)/dtime
+    if (path.timing == Timing::ArcLength) {
+      frame.s = (f == frameCount - 1) ? length : eased * length;
+      frame.t = (f == frameCount - 1) ? domain.end : arcLength.parameterAt(frame.s);
+    } else {
+      frame.t = (f == frameCount - 1) ? domain.end : domain.begin + eased * domain.length();
+      frame.s = arcLength.arcLengthAt(frame.t);
+    }
+    const spline::CurveDerivatives d = curve.evaluate(frame.t, 1, &spanHint);
+    frame.position = d.position;
+    const double curveSpeed = glm::length(d.first);  // |dp/dt|
+    frame.speed = path.timing == Timing::ArcLength ? length * slope
+                                                   : curveSpeed * domain.length() * slope;
+
+    // Gaze.
+    if (path.camera.lookAt) {
+      const glm::dvec3 toTarget = *path.camera.lookAt - frame.position;
+      if (!(glm::length(toTarget) > 1e-9 * std::max(extent, 1.0)))
+        throw Error(path.source.lookAt,
+                    "camera.look.at is on the path: the camera reaches it at frame " +
+                        std::to_string(f) + " (t = " + spline::numberText(frame.t) +
+                        "); the look-at point must stay away from the camera");
+      frame.gaze = glm::normalize(toTarget);
+    } else if (curveSpeed > 1e-9 * speedScale) {
+      frame.gaze = d.first / curveSpeed;
+    } else {
+      frame.velocityFallback = true;
+      const double side = frame.t >= domain.end ? -1.0 : 1.0;
+      std::optional<glm::dvec3> direction = limitDirection(curve, frame.t, side, speedScale);
+      if (!direction) direction = limitDirection(curve, frame.t, -side, speedScale);
+      if (direction) {
+        frame.gaze = *direction;
+      } else if (f > 0) {
+        frame.gaze = previousGaze;
+      } else {
+        // Standing still at the start: look where the camera first moves.
+        const int steps = 1024;
+        for (int j = 1; j <= steps; ++j) {
+          const double probe = domain.begin + domain.length() * j / steps;
+          const glm::dvec3 velocity = curve.evaluate(probe, 1).first;
+          if (glm::length(velocity) > 1e-9 * speedScale) {
+            frame.gaze = glm::normalize(velocity);
+            break;
+          }
+        }
+      }
+    }
+
+    // Up: carried from the previous frame, then levelled where that is well defined. Where the
+    // gaze turns by more than 90 degrees from one frame to the next (a cusp: the motion
+    // reverses), carrying up through the turn would tip the camera over, so it starts level
+    // again, as on the first frame.
+    const bool cusp = f > 0 && glm::dot(previousGaze, frame.gaze) < 0.0;
+    if (f > 0 && glm::dot(previousGaze, frame.gaze) < std::cos(kGazeJumpDegrees * std::numbers::pi / 180.0))
+      result.summary.gazeJumpFrames.push_back(f);
+    glm::dvec3 up = (f == 0 || cusp) ? initialUp(frame.gaze, path.camera.worldUp)
+                                     : carryUp(previousGaze, previousUp, frame.gaze);
+    const LevelledUp levelled = levelUp(frame.gaze, up, path.camera.worldUp, maxLevellingTurn);
+    up = levelled.up;
+    frame.nearVertical = !levelled.levelled;
+    previousGaze = frame.gaze;
+    previousUp = up;
+    frame.up = applyRoll(frame.gaze, up, path.camera.rollDegrees);
+    frame.right = glm::cross(frame.gaze, frame.up);
+
+    if (frame.velocityFallback) result.summary.velocityFallbackFrames.push_back(f);
+    if (frame.nearVertical) result.summary.nearVerticalFrames.push_back(f);
+    result.frames.push_back(frame);
+  }
+
+  PathSummary& summary = result.summary;
+  summary.length = length;
+  summary.durationSeconds = duration;
+  summary.fps = path.fps;
+  summary.frameCount = frameCount;
+  summary.minSpeed = std::numeric_limits<double>::infinity();
+  summary.maxSpeed = 0.0;
+  for (const CameraFrame& frame : result.frames) {
+    summary.minSpeed = std::min(summary.minSpeed, frame.speed);
+    summary.maxSpeed = std::max(summary.maxSpeed, frame.speed);
+  }
+  return result;
+}
+
+}  // namespace flypath::path

@@ -1,0 +1,62 @@
+#pragma once
+
+// Per-frame cameras along a path: position p(t), gaze along the velocity p'(t)/|p'(t)| (the
+// seed's rule) or toward a fixed point, and an up vector that stays level with the world
+// where it can and is carried along without flipping where it cannot.
+
+#include <vector>
+
+#include "path/camera_frame.h"
+#include "path/camera_path.h"
+
+namespace flypath::path {
+
+struct PathSummary {
+  double length = 0.0;  // arc length of the whole curve
+  double durationSeconds = 0.0;
+  double fps = 0.0;
+  int frameCount = 0;
+  double minSpeed = 0.0;  // over the frames, units per second
+  double maxSpeed = 0.0;
+  std::vector<int> velocityFallbackFrames;  // frames whose gaze is a limit direction
+  std::vector<int> nearVerticalFrames;      // frames whose up was not (fully) levelled
+  // Frames whose gaze turned more than kGazeJumpDegrees from the previous frame's: a cusp, or
+  // a look-at point the camera passes close to between frames. Not an error, but a jump on
+  // screen that a user will want to know about.
+  std::vector<int> gazeJumpFrames;
+};
+
+inline constexpr double kGazeJumpDegrees = 45.0;
+
+struct SampledPath {
+  std::vector<CameraFrame> frames;  // every frame, 0 ... frameCount-1
+  PathSummary summary;
+};
+
+// Samples every frame of `path`. Timing: frame f has progress x = f / (frameCount-1), eased
+// to e(x); arc-length timing puts it at s = e(x) length (t by the arc-length inverse),
+// parameter timing at t = begin + e(x) (end - begin).
+//
+// Gaze where the velocity vanishes (repeated control points, a cusp, a degenerate end): the
+// limit direction, from the first non-vanishing derivative p^(k) of the polynomial piece the
+// camera moves into next (at the end of the curve, the piece it arrives from, where the
+// direction is (-1)^(k-1) p^(k)); if the curve stands still over a whole piece, the gaze of
+// the previous frame (or of the first moving point, at the start). Such frames are listed in
+// the summary.
+//
+// Up: each frame's up is the previous frame's carried by the smallest rotation that takes the
+// previous gaze to this one (parallel transport: a rotation-minimizing frame, so no flip when
+// the path goes vertical or loops), then turned about the gaze toward world up projected
+// orthogonal to the gaze, on the side the carried up is on (a loop's inverted top stays
+// inverted). The pull fades out within 30 degrees of vertical, and the turn is at most
+// kLevellingDegreesPerSecond / fps per frame, so an up that drifted off level near vertical
+// rolls back smoothly instead of in one jump. Roll is applied last, about the gaze. The first
+// frame starts level (or, when it looks straight up or down, from the world x axis projected
+// orthogonal to the gaze), and so does a frame whose gaze turned by more than 90 degrees from
+// the previous one (a cusp).
+//
+// Throws Error (located at path.source) when the curve has zero length or the camera reaches
+// its look-at point.
+SampledPath samplePath(const CameraPath& path);
+
+}  // namespace flypath::path
