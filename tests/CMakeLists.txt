@@ -22,6 +22,8 @@ endfunction()
 
 add_subdirectory(spline)
 add_subdirectory(geometry)
+add_subdirectory(image)
+add_subdirectory(sequence)
 add_subdirectory(path)
 add_subdirectory(parse)
 add_subdirectory(app)

@@ -1,0 +1,258 @@
+#include "image/image_writer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <unistd.h>
+#include <vector>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "image/image_format.h"
+
+namespace flypath::image {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void throwWriteError(const std::string& path, const std::string& reason) {
+  throw IoError(SourceLoc{path, 0, 0}, "cannot write the file: " + reason);
+}
+
+// OpenImageIO's message, or a generic one if it left none.
+std::string oiioMessage(std::string message) {
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+  return message.empty() ? std::string("OpenImageIO reported no reason") : message;
+}
+
+// A clearer message for the common mistake than open()'s "No such file or directory".
+void checkFolder(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) return;
+  std::error_code code;
+  const fs::file_status status = fs::status(folder, code);
+  if (!fs::exists(status))
+    throwWriteError(path, "the folder " + folder.string() + " does not exist");
+  if (!fs::is_directory(status)) throwWriteError(path, folder.string() + " is not a folder");
+}
+
+// Writes `bytes` to `path` whole or not at all: a temporary file beside it (O_EXCL: never
+// someone else's), every write() checked (a full disk fails here, as ENOSPC), fsync()ed
+// (some file systems, NFS among them, report a full disk only then; and a crash after the
+// rename must not leave an empty frame under its final name), closed, and renamed over
+// `path`. On any failure the temporary file is removed and IoError names `path` and errno.
+void writeFileAtomically(const std::string& path, const std::vector<unsigned char>& bytes) {
+  const std::string temporaryPath = temporaryPathFor(path);
+  const int fd = ::open(temporaryPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) throwWriteError(path, std::strerror(errno));
+  int failure = 0;
+  for (size_t done = 0; done < bytes.size() && failure == 0;) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n > 0)
+      done += static_cast<size_t>(n);
+    else if (n < 0 && errno != EINTR)
+      failure = errno;
+  }
+  if (failure == 0 && ::fsync(fd) != 0) failure = errno;
+  if (::close(fd) != 0 && failure == 0) failure = errno;
+  if (failure != 0) {
+    std::remove(temporaryPath.c_str());
+    throwWriteError(path, std::strerror(failure));
+  }
+  try {
+    renameReplacing(temporaryPath, path);
+  } catch (...) {
+    std::remove(temporaryPath.c_str());
+    throw;
+  }
+}
+
+void setCameraMatrix(OIIO::ImageSpec& spec, const char* name, const glm::dmat4& m) {
+  // glm's column-major storage is the row-major storage of Imath's row-vector matrix.
+  float values[16];
+  for (int column = 0; column < 4; ++column)
+    for (int row = 0; row < 4; ++row) values[4 * column + row] = static_cast<float>(m[column][row]);
+  spec.attribute(name, OIIO::TypeMatrix44, values);
+}
+
+void setMetadata(OIIO::ImageSpec& spec, const FloatImage& film, const FrameMetadata& metadata) {
+  const double aspect = static_cast<double>(film.width) / static_cast<double>(film.height);
+  setCameraMatrix(spec, "worldtocamera", exrCameraFromWorld(metadata.worldFromCamera));
+  setCameraMatrix(spec, "worldtoscreen",
+                  screenFromWorld(metadata.worldFromCamera, metadata.fovYDegrees, aspect));
+  setCameraMatrix(spec, "worldtoNDC",
+                  ndcFromWorld(metadata.worldFromCamera, metadata.fovYDegrees, aspect));
+  spec.attribute("flypath:frame", metadata.frame);
+  spec.attribute("flypath:time", OIIO::TypeDesc::DOUBLE, &metadata.timeSeconds);
+  spec.attribute("flypath:spp", metadata.samplesPerPixel);
+  spec.attribute("flypath:seed", std::to_string(metadata.seed));
+  spec.attribute("flypath:version", metadata.version);
+  spec.attribute("Software", "flypath " + metadata.version);
+}
+
+bool isValidExrCompression(const std::string& text) {
+  const size_t colon = text.find(':');
+  const std::string name = text.substr(0, colon);
+  static const char* const kNames[] = {"none",  "rle", "zip",  "zips", "piz",
+                                       "pxr24", "b44", "b44a", "dwaa", "dwab"};
+  if (std::find_if(std::begin(kNames), std::end(kNames),
+                   [&](const char* known) { return name == known; }) == std::end(kNames))
+    return false;
+  if (colon == std::string::npos) return true;
+  const std::string level = text.substr(colon + 1);
+  if (level.empty() || level.size() > 9 ||
+      !std::all_of(level.begin(), level.end(), [](unsigned char c) { return std::isdigit(c); }))
+    return false;
+  const int value = std::stoi(level);
+  if (name == "zip" || name == "zips") return value >= 1 && value <= 9;
+  if (name == "dwaa" || name == "dwab") return value >= 1;
+  return false;  // the other methods take no level
+}
+
+}  // namespace
+
+std::string parseExrCompression(std::string_view text, const SourceLoc& loc) {
+  std::string lower(text);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!isValidExrCompression(lower))
+    throw Error(loc, "unknown EXR compression '" + std::string(text) +
+                         "'; use none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa or dwab "
+                         "(zip:1 to zip:9 and dwaa:45 set a level)");
+  return lower;
+}
+
+void validateWriteOptions(const ImageWriteOptions& options, const SourceLoc& loc) {
+  parseExrCompression(options.exrCompression, loc);
+  if (options.pngCompressionLevel < 0 || options.pngCompressionLevel > 9)
+    throw Error(loc, "the PNG compression level " + std::to_string(options.pngCompressionLevel) +
+                         " is outside 0-9");
+  if (options.jpegQuality < 1 || options.jpegQuality > 100)
+    throw Error(loc,
+                "the JPEG quality " + std::to_string(options.jpegQuality) + " is outside 1-100");
+  if (!std::isfinite(options.toneMap.exposureStops))
+    throw Error(loc, "the exposure must be a finite number of stops");
+}
+
+glm::dmat4 exrCameraFromWorld(const glm::dmat4& worldFromCamera) {
+  glm::dmat4 flipZ(1.0);
+  flipZ[2][2] = -1.0;
+  return flipZ * glm::inverse(worldFromCamera);
+}
+
+glm::dmat4 screenFromWorld(const glm::dmat4& worldFromCamera, double fovYDegrees, double aspect) {
+  const double tanY = std::tan(0.5 * fovYDegrees * std::numbers::pi / 180.0);
+  glm::dmat4 projection(0.0);  // glm: projection[column][row]
+  projection[0][0] = 1.0 / (aspect * tanY);
+  projection[1][1] = 1.0 / tanY;
+  projection[3][2] = 1.0;  // z' = w = 1, so z_s = 1 / z_c after the divide
+  projection[2][3] = 1.0;  // w' = z_c
+  return projection * exrCameraFromWorld(worldFromCamera);
+}
+
+glm::dmat4 ndcFromWorld(const glm::dmat4& worldFromCamera, double fovYDegrees, double aspect) {
+  // x_n = (x_s + 1) / 2 and y_n = (1 - y_s) / 2 are affine, so they fold into the
+  // homogeneous matrix: X_n = (X_s + W) / 2, Y_n = (W - Y_s) / 2.
+  glm::dmat4 ndcFromScreen(1.0);
+  ndcFromScreen[0][0] = 0.5;
+  ndcFromScreen[3][0] = 0.5;
+  ndcFromScreen[1][1] = -0.5;
+  ndcFromScreen[3][1] = 0.5;
+  return ndcFromScreen * screenFromWorld(worldFromCamera, fovYDegrees, aspect);
+}
+
+void writeImage(const std::string& path, const FloatImage& film, const ImageWriteOptions& options,
+                const FrameMetadata& metadata) {
+  // Check the request first: no file is touched for a bad extension, option or film.
+  const ImageFormat format = imageFormatFromPath(path);
+  const SourceLoc loc{path, 0, 0};
+  validateWriteOptions(options, loc);
+  if (film.width <= 0 || film.height <= 0 ||
+      film.pixels.size() != static_cast<size_t>(film.width) * static_cast<size_t>(film.height) *
+                                FloatImage::kChannels)
+    throw Error(loc, "cannot write an image of " + std::to_string(film.width) + " x " +
+                         std::to_string(film.height) + " pixels from " +
+                         std::to_string(film.pixels.size()) + " values");
+  checkFolder(path);
+
+  // The pixels as the file wants them: the film itself for EXR (OpenImageIO converts float to
+  // half), display values for the others.
+  const bool alpha = options.alpha && format != ImageFormat::Jpeg;
+  const int channels = alpha ? 4 : 3;
+  OIIO::TypeDesc fileType = OIIO::TypeDesc::UINT8;
+  DisplayImage display;
+  if (format == ImageFormat::Exr) {
+    fileType =
+        options.exrPixelType == ExrPixelType::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+  } else {
+    display = toneMapImage(film, options.toneMap, alpha);
+  }
+
+  OIIO::ImageSpec spec(film.width, film.height, channels, fileType);
+  setMetadata(spec, film, metadata);
+  switch (format) {
+    case ImageFormat::Exr:
+      spec.attribute("compression", parseExrCompression(options.exrCompression, loc));
+      spec.attribute("oiio:ColorSpace", "Linear");
+      break;
+    case ImageFormat::Png:
+      spec.attribute("png:compressionLevel", options.pngCompressionLevel);
+      break;
+    case ImageFormat::Jpeg:
+      spec.attribute("Compression", "jpeg:" + std::to_string(options.jpegQuality));
+      spec.attribute("jpeg:subsampling", "4:2:0");
+      break;
+    case ImageFormat::Tiff:
+      spec.attribute("compression", "zip");
+      // OpenImageIO 2.4 cannot write TIFF's Exif directory through an IOProxy (it reports
+      // "failed TIFFWriteCustomDirectory()"); flypath writes no Exif data anyway.
+      spec.attribute("tiff:write_exif", 0);
+      break;
+  }
+  if (isDisplayFormat(format)) {
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    // The display values already have straight alpha; without this PNG and TIFF output would
+    // divide the color by alpha a second time.
+    if (alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
+  }
+
+  // Encode into memory, then write the bytes ourselves. OpenImageIO 2.4 does not check every
+  // write: its PNG writer reports success for a file cut short by a full disk, and libjpeg's
+  // default error handler exit()s the process on a failed write. In memory nothing can fail
+  // half way, and the file I/O below checks every call.
+  std::vector<unsigned char> encoded;
+  {
+    OIIO::Filesystem::IOVecOutput memory(encoded);
+    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(imageFormatName(format));
+    if (!out)
+      throw IoError(loc, "cannot encode the image: OpenImageIO has no " +
+                             std::string(imageFormatName(format)) +
+                             " writer: " + oiioMessage(OIIO::geterror()));
+    if (!out->set_ioproxy(&memory))
+      throw IoError(loc, "cannot encode the image: " + oiioMessage(out->geterror()));
+    bool encodedWhole = out->open(path, spec);
+    if (encodedWhole)
+      encodedWhole =
+          format == ImageFormat::Exr
+              ? out->write_image(OIIO::TypeDesc::FLOAT, film.pixels.data(),
+                                 FloatImage::kChannels * sizeof(float))  // RGB of RGBA if no alpha
+              : out->write_image(OIIO::TypeDesc::UINT8, display.pixels.data());
+    encodedWhole = out->close() && encodedWhole;
+    const std::string message = out->geterror();
+    if (!encodedWhole) throw IoError(loc, "cannot encode the image: " + oiioMessage(message));
+  }
+  writeFileAtomically(path, encoded);
+}
+
+}  // namespace flypath::image

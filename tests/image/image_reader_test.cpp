@@ -1,0 +1,86 @@
+#include "image/image_reader.h"
+
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "image/image_writer.h"
+#include "image_test_support.h"
+
+namespace flypath::image {
+namespace {
+
+using testing::fileContents;
+using testing::TemporaryFolder;
+using testing::testFilm;
+using testing::writeFileContents;
+
+constexpr int kWidth = 64;
+constexpr int kHeight = 48;
+
+const char* const kNames[] = {"frame.exr", "frame.png", "frame.jpg", "frame.tif"};
+
+TEST(IsCompleteImage, AcceptsCompleteFramesOfTheExpectedSize) {
+  TemporaryFolder folder;
+  for (const char* name : kNames) {
+    const std::string path = folder.file(name);
+    writeImage(path, testFilm(kWidth, kHeight), ImageWriteOptions{}, FrameMetadata{});
+    EXPECT_TRUE(isCompleteImage(path, kWidth, kHeight)) << name;
+    const int channels = std::string(name) == "frame.jpg" ? 3 : 4;
+    EXPECT_TRUE(isCompleteImage(path, kWidth, kHeight, channels)) << name;
+    EXPECT_FALSE(isCompleteImage(path, kWidth, kHeight, channels == 3 ? 4 : 3)) << name;
+    EXPECT_FALSE(isCompleteImage(path, kWidth + 1, kHeight)) << name;
+    EXPECT_FALSE(isCompleteImage(path, kWidth, kHeight - 1)) << name;
+  }
+}
+
+TEST(IsCompleteImage, RejectsMissingAndNonImageFiles) {
+  TemporaryFolder folder;
+  EXPECT_FALSE(isCompleteImage(folder.file("missing.exr"), kWidth, kHeight));
+  EXPECT_FALSE(isCompleteImage(folder.path().string(), kWidth, kHeight));  // a folder
+  writeFileContents(folder.file("garbage.png"), std::string(5000, 'x'));
+  EXPECT_FALSE(isCompleteImage(folder.file("garbage.png"), kWidth, kHeight));
+  writeFileContents(folder.file("empty.exr"), "");
+  EXPECT_FALSE(isCompleteImage(folder.file("empty.exr"), kWidth, kHeight));
+}
+
+// What an interrupted writer without the temporary-file discipline would leave: the file
+// cut anywhere, from its first bytes to its last.
+TEST(IsCompleteImage, RejectsTruncatedFiles) {
+  TemporaryFolder folder;
+  for (const char* name : kNames) {
+    const std::string path = folder.file(name);
+    writeImage(path, testFilm(kWidth, kHeight), ImageWriteOptions{}, FrameMetadata{});
+    const std::string whole = fileContents(path);
+    const std::string cutPath = folder.file(std::string("cut_") + name);
+    for (size_t keep : {size_t{16}, whole.size() / 4, whole.size() / 2, whole.size() - 64,
+                        whole.size() - 2, whole.size() - 1}) {
+      writeFileContents(cutPath, whole.substr(0, keep));
+      EXPECT_FALSE(isCompleteImage(cutPath, kWidth, kHeight))
+          << name << " cut to " << keep << " of " << whole.size() << " bytes";
+    }
+  }
+}
+
+// Small files cut at every byte: no cut is mistaken for a whole file.
+TEST(IsCompleteImage, RejectsSmallFilesCutAtEveryByte) {
+  TemporaryFolder folder;
+  for (const char* name : kNames) {
+    const std::string path = folder.file(name);
+    writeImage(path, testFilm(6, 5), ImageWriteOptions{}, FrameMetadata{});
+    ASSERT_TRUE(isCompleteImage(path, 6, 5)) << name;
+    const std::string whole = fileContents(path);
+    for (size_t keep = 0; keep < whole.size(); ++keep) {
+      // A new file each time: rewriting one in place makes ext4 flush it on every close.
+      const std::string cutPath = folder.file("cut_" + std::to_string(keep) + "_" + name);
+      writeFileContents(cutPath, whole.substr(0, keep));
+      ASSERT_FALSE(isCompleteImage(cutPath, 6, 5))
+          << name << " cut to " << keep << " of " << whole.size() << " bytes";
+      std::filesystem::remove(cutPath);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace flypath::image
