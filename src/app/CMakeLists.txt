@@ -2,6 +2,7 @@
 add_library(flypath_app
   diagnostics_output.cpp
   path_commands.cpp
+  scene_commands.cpp
   sample_table.cpp)
 target_include_directories(flypath_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_app

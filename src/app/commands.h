@@ -9,5 +9,6 @@ namespace flypath::app {
 
 void registerSampleCommand(CLI::App& app);
 void registerCheckCommand(CLI::App& app);
+void registerTessellateCommand(CLI::App& app);
 
 }  // namespace flypath::app

@@ -5,7 +5,8 @@
 namespace flypath::app {
 
 void printError(const Error& error) {
-  for (const Diagnostic& d : error.diagnostics()) std::fprintf(stderr, "%s\n", d.toString().c_str());
+  for (const Diagnostic& d : error.diagnostics())
+    std::fprintf(stderr, "%s\n", d.toString().c_str());
 }
 
 void printWarning(const SourceLoc& loc, const std::string& message) {

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   flypath::app::registerSampleCommand(app);
   flypath::app::registerCheckCommand(app);
+  flypath::app::registerTessellateCommand(app);
   // A first word that is neither an option nor a command is a mistyped command.
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -35,8 +36,10 @@ int main(int argc, char** argv) {
       commands += (commands.empty() ? "" : ", ") + command->get_name();
     }
     if (!known) {
-      std::fprintf(stderr, "flypath: error: unknown command '%s'; the commands are %s (see flypath --help)\n",
-                   argv[1], commands.c_str());
+      std::fprintf(
+          stderr,
+          "flypath: error: unknown command '%s'; the commands are %s (see flypath --help)\n",
+          argv[1], commands.c_str());
       return 2;
     }
   }

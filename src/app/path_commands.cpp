@@ -19,9 +19,9 @@ namespace {
 void warnAboutFallbacks(const path::SampledPath& sampled, const path::CameraPath& path) {
   const path::PathSummary& s = sampled.summary;
   if (!s.velocityFallbackFrames.empty())
-    printWarning(path.source.curve,
-                 "the velocity vanishes at frame(s) " + frameList(s.velocityFallbackFrames) +
-                     "; the gaze there is the limit direction of the motion");
+    printWarning(path.source.curve, "the velocity vanishes at frame(s) " +
+                                        frameList(s.velocityFallbackFrames) +
+                                        "; the gaze there is the limit direction of the motion");
   if (!s.gazeJumpFrames.empty())
     printWarning(path.camera.lookAt ? path.source.lookAt : path.source.curve,
                  "the gaze turns more than " + std::to_string(int(path::kGazeJumpDegrees)) +
@@ -72,8 +72,7 @@ void registerSampleCommand(CLI::App& app) {
       "sample",
       "Sample a camera path per frame: position, gaze, up and speed as CSV or JSON.\n"
       "CSV columns: frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed (frame f at time f/fps).");
-  command->add_option("path", options->pathFile, "Camera path file (paths/*.yaml)")
-      ->required();
+  command->add_option("path", options->pathFile, "Camera path file (paths/*.yaml)")->required();
   command
       ->add_option("--format", options->format,
                    "Output format; default: json if -o ends in .json, else csv")
@@ -88,8 +87,7 @@ void registerCheckCommand(CLI::App& app) {
   auto pathFile = std::make_shared<std::string>();
   CLI::App* command = app.add_subcommand(
       "check", "Validate a camera path and print its summary (length, frames, speed, fallbacks).");
-  command->add_option("path", *pathFile, "Camera path file (paths/*.yaml)")
-      ->required();
+  command->add_option("path", *pathFile, "Camera path file (paths/*.yaml)")->required();
   command->callback([pathFile] {
     const path::CameraPath path = parse::loadCameraPath(*pathFile);
     const path::SampledPath sampled = path::samplePath(path);

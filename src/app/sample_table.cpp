@@ -9,10 +9,11 @@ namespace flypath::app {
 void writeSampleCsv(std::ostream& out, const path::SampledPath& sampled) {
   out << kSampleCsvHeader << '\n';
   for (const path::CameraFrame& f : sampled.frames)
-    fmt::print(out, "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                    "{:.17g},{:.17g},{:.17g},{:.17g}\n",
-               f.frame, f.timeSeconds, f.t, f.s, f.position.x, f.position.y, f.position.z,
-               f.gaze.x, f.gaze.y, f.gaze.z, f.up.x, f.up.y, f.up.z, f.speed);
+    fmt::print(out,
+               "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+               "{:.17g},{:.17g},{:.17g},{:.17g}\n",
+               f.frame, f.timeSeconds, f.t, f.s, f.position.x, f.position.y, f.position.z, f.gaze.x,
+               f.gaze.y, f.gaze.z, f.up.x, f.up.y, f.up.z, f.speed);
 }
 
 void writeSampleJson(std::ostream& out, const path::SampledPath& sampled,
@@ -82,10 +83,10 @@ std::string describeSummary(const path::SampledPath& sampled, const path::Camera
   const path::PathSummary& s = sampled.summary;
   std::string text;
   text += fmt::format("{}: ok\n", pathFile);
-  text += fmt::format("  curve      {}, order {}, {} control points, parameter domain [{:g}, {:g}]\n",
-                      path::curveTypeName(path.curve.type()), path.curve.order(),
-                      path.curve.controlPoints().size(), path.curve.domain().begin,
-                      path.curve.domain().end);
+  text += fmt::format(
+      "  curve      {}, order {}, {} control points, parameter domain [{:g}, {:g}]\n",
+      path::curveTypeName(path.curve.type()), path.curve.order(), path.curve.controlPoints().size(),
+      path.curve.domain().begin, path.curve.domain().end);
   text += fmt::format("  length     {:.6g} units\n", s.length);
   text += fmt::format("  timing     {}, easing {}\n", path::timingName(path.timing),
                       path::easingName(path.easing));
@@ -93,10 +94,10 @@ std::string describeSummary(const path::SampledPath& sampled, const path::Camera
                       s.frameCount - 1, s.fps, s.durationSeconds);
   text += fmt::format("  speed      {:.6g} to {:.6g} units/s\n", s.minSpeed, s.maxSpeed);
   text += fmt::format("  camera     fov {:g} deg, {}, roll {:g} deg\n", path.camera.fovYDegrees,
-                      path.camera.lookAt ? fmt::format("looking at [{:g}, {:g}, {:g}]",
-                                                       path.camera.lookAt->x, path.camera.lookAt->y,
-                                                       path.camera.lookAt->z)
-                                         : std::string("looking along the velocity"),
+                      path.camera.lookAt
+                          ? fmt::format("looking at [{:g}, {:g}, {:g}]", path.camera.lookAt->x,
+                                        path.camera.lookAt->y, path.camera.lookAt->z)
+                          : std::string("looking along the velocity"),
                       path.camera.rollDegrees);
   text += fmt::format("  fallbacks  vanishing velocity: {}; near-vertical gaze: {}\n",
                       frameList(s.velocityFallbackFrames), frameList(s.nearVerticalFrames));

@@ -12,15 +12,14 @@ namespace {
 
 using spline::numberText;
 
-constexpr std::string_view kPathKeys[] = {
-    "fps", "duration", "frames", "curve", "timing", "easing", "camera", "description"};
-constexpr std::string_view kCurveKeys[] = {"type", "order", "knots",
-                                                                 "points", "weights"};
+constexpr std::string_view kPathKeys[] = {"fps",    "duration", "frames", "curve",
+                                          "timing", "easing",   "camera", "description"};
+constexpr std::string_view kCurveKeys[] = {"type", "order", "knots", "points", "weights"};
 constexpr std::string_view kCameraKeys[] = {"fov", "up", "look", "roll"};
 // Section keys written at the top level by mistake.
-constexpr std::string_view kNestedKeys[] = {"curve.type",  "curve.order",   "curve.knots",
+constexpr std::string_view kNestedKeys[] = {"curve.type",   "curve.order",   "curve.knots",
                                             "curve.points", "curve.weights", "camera.fov",
-                                            "camera.up",   "camera.look",   "camera.roll"};
+                                            "camera.up",    "camera.look",   "camera.roll"};
 
 // The curve, or nothing after recording its problems.
 std::optional<path::PathCurve> parseCurve(YamlDocument& doc, const YAML::Node& node,
@@ -48,8 +47,9 @@ std::optional<path::PathCurve> parseCurve(YamlDocument& doc, const YAML::Node& n
     doc.error(curve.get("weights"),
               "curve.weights is only for type 'nurbs' (this curve is '" + *type + "')");
   if (*type == "bezier" && curve.has("knots"))
-    doc.error(curve.get("knots"), "curve.knots is not for type 'bezier': a Bezier curve has no "
-                                  "knots (use type 'bspline' for a knot vector)");
+    doc.error(curve.get("knots"),
+              "curve.knots is not for type 'bezier': a Bezier curve has no "
+              "knots (use type 'bspline' for a knot vector)");
 
   if (*type == "bezier") {
     if (curve.has("order")) {
@@ -81,8 +81,9 @@ std::optional<path::PathCurve> parseCurve(YamlDocument& doc, const YAML::Node& n
                              (orderNode.IsDefined() ? "" : " (4 is the default; set curve.order)"));
       order.reset();
     } else if (*order == 1 && pointCount > 1) {
-      doc.error(orderAt, "curve.order 1 makes a piecewise constant curve that jumps from point "
-                         "to point; a camera path needs order 2 (linear) or more");
+      doc.error(orderAt,
+                "curve.order 1 makes a piecewise constant curve that jumps from point "
+                "to point; a camera path needs order 2 (linear) or more");
       order.reset();
     }
   }
@@ -156,7 +157,8 @@ std::optional<path::PathCurve> parseCurve(YamlDocument& doc, const YAML::Node& n
     }
   }
   if (!order || !knots || !points) return std::nullopt;
-  if (*type == "nurbs") return path::PathCurve(spline::NurbsCurve{*order, *knots, *points, *weights});
+  if (*type == "nurbs")
+    return path::PathCurve(spline::NurbsCurve{*order, *knots, *points, *weights});
   return path::PathCurve(spline::BSplineCurve{*order, *knots, *points});
 }
 
@@ -181,8 +183,9 @@ void parseCamera(YamlDocument& doc, const YAML::Node& node, path::CameraSettings
       if (glm::length(*up) > 0.0)
         camera.worldUp = glm::normalize(*up);
       else
-        doc.error(upNode, "camera.up is the zero vector; give the world's up direction, e.g. "
-                          "[0, 0, 1]");
+        doc.error(upNode,
+                  "camera.up is the zero vector; give the world's up direction, e.g. "
+                  "[0, 0, 1]");
     }
   }
   if (reader.has("roll")) {
@@ -241,8 +244,7 @@ path::CameraPath parseCameraPath(YamlDocument& doc) {
     const YAML::Node node = top.get("duration");
     const std::optional<double> duration = readNumber(doc, node, "duration");
     if (duration && !(*duration > 0.0))
-      doc.error(node, "duration " + numberText(*duration) +
-                          " must be greater than 0 seconds");
+      doc.error(node, "duration " + numberText(*duration) + " must be greater than 0 seconds");
     else if (duration && fps) {
       // Frames 0 ... n at f / fps, the last at the end: the duration rounds to whole frames.
       const double intervals = std::round(*duration * *fps);
@@ -280,8 +282,8 @@ path::CameraPath parseCameraPath(YamlDocument& doc) {
   if (top.has("easing")) {
     if (const auto name =
             readChoice(doc, top.get("easing"), "easing", {"none", "in", "out", "in_out"}))
-      easing = *name == "in"    ? path::Easing::In
-               : *name == "out" ? path::Easing::Out
+      easing = *name == "in"       ? path::Easing::In
+               : *name == "out"    ? path::Easing::Out
                : *name == "in_out" ? path::Easing::InOut
                                    : path::Easing::None;
   }

@@ -15,15 +15,19 @@ namespace {
 // The kind of YAML value a node holds, for "expected X, got Y" messages.
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
     case YAML::NodeType::Scalar: {
       std::string text = node.Scalar();
       if (text.size() > 40) text = text.substr(0, 37) + "...";
       return "'" + text + "'";
     }
-    default: return "nothing";
+    default:
+      return "nothing";
   }
 }
 
@@ -35,8 +39,8 @@ size_t editDistance(std::string_view a, std::string_view b) {
   for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (size_t i = 1; i <= a.size(); ++i)
     for (size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                          d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
@@ -63,8 +67,7 @@ YamlDocument YamlDocument::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int code = errno;
-    throw Error(SourceLoc{path, 0, 0},
-                std::string("cannot read the file: ") + std::strerror(code));
+    throw Error(SourceLoc{path, 0, 0}, std::string("cannot read the file: ") + std::strerror(code));
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -103,8 +106,7 @@ void YamlDocument::throwIfErrors() const {
   throw Error(std::move(sorted));
 }
 
-std::optional<std::string> closestMatch(std::string_view word,
-                                        KeyList candidates) {
+std::optional<std::string> closestMatch(std::string_view word, KeyList candidates) {
   std::optional<std::string> best;
   // Close enough to be a typo: one edit for short words, a third of the letters for long ones.
   size_t bestDistance = std::max<size_t>(1, word.size() / 3) + 1;
@@ -203,7 +205,7 @@ std::optional<double> readNumber(YamlDocument& doc, const YAML::Node& node,
     return std::nullopt;
   }
   const std::string& text = node.Scalar();
-  static const char* const kNotFinite[] = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF",
+  static const char* const kNotFinite[] = {".nan",  ".NaN",  ".NAN",  ".inf",  ".Inf",  ".INF",
                                            "-.inf", "-.Inf", "-.INF", "+.inf", "+.Inf", "+.INF"};
   if (std::find(std::begin(kNotFinite), std::end(kNotFinite), text) != std::end(kNotFinite)) {
     doc.error(node, what + " is " + text + "; it must be a finite number");
@@ -232,8 +234,7 @@ std::optional<double> readNumber(YamlDocument& doc, const YAML::Node& node,
   return value;
 }
 
-std::optional<int> readInteger(YamlDocument& doc, const YAML::Node& node,
-                               const std::string& what) {
+std::optional<int> readInteger(YamlDocument& doc, const YAML::Node& node, const std::string& what) {
   const std::optional<double> value = readNumber(doc, node, what);
   if (!value) return std::nullopt;
   if (*value != std::floor(*value) || std::abs(*value) > 1e9) {
@@ -262,8 +263,7 @@ std::optional<bool> readBool(YamlDocument& doc, const YAML::Node& node, const st
 }
 
 std::optional<std::string> readChoice(YamlDocument& doc, const YAML::Node& node,
-                                      const std::string& what,
-                                      KeyList allowed) {
+                                      const std::string& what, KeyList allowed) {
   if (!node.IsScalar()) {
     doc.error(node, what + " must be " + listChoices(allowed) + ", got " + describe(node));
     return std::nullopt;
@@ -327,7 +327,8 @@ std::optional<std::vector<glm::dvec3>> readVec3List(YamlDocument& doc, const YAM
   std::vector<glm::dvec3> values;
   bool ok = true;
   for (size_t i = 0; i < node.size(); ++i) {
-    const std::optional<glm::dvec3> p = readVec3(doc, node[i], what + "[" + std::to_string(i) + "]");
+    const std::optional<glm::dvec3> p =
+        readVec3(doc, node[i], what + "[" + std::to_string(i) + "]");
     if (p)
       values.push_back(*p);
     else

@@ -93,15 +93,13 @@ class MapReader {
 // finite YAML numbers.
 std::optional<double> readNumber(YamlDocument& doc, const YAML::Node& node,
                                  const std::string& what);
-std::optional<int> readInteger(YamlDocument& doc, const YAML::Node& node,
-                               const std::string& what);
+std::optional<int> readInteger(YamlDocument& doc, const YAML::Node& node, const std::string& what);
 std::optional<std::string> readString(YamlDocument& doc, const YAML::Node& node,
                                       const std::string& what);
 std::optional<bool> readBool(YamlDocument& doc, const YAML::Node& node, const std::string& what);
 // One of `allowed`, with a suggestion when it is close to one of them.
 std::optional<std::string> readChoice(YamlDocument& doc, const YAML::Node& node,
-                                      const std::string& what,
-                                      KeyList allowed);
+                                      const std::string& what, KeyList allowed);
 inline std::optional<std::string> readChoice(YamlDocument& doc, const YAML::Node& node,
                                              const std::string& what,
                                              std::initializer_list<std::string_view> allowed) {
@@ -116,8 +114,7 @@ std::optional<std::vector<glm::dvec3>> readVec3List(YamlDocument& doc, const YAM
 
 // The closest of `candidates` to `word` by edit distance, if it is close enough to be a
 // likely typo.
-std::optional<std::string> closestMatch(std::string_view word,
-                                        KeyList candidates);
+std::optional<std::string> closestMatch(std::string_view word, KeyList candidates);
 // "'a', 'b' or 'c'"
 std::string listChoices(KeyList choices);
 

@@ -1,0 +1,81 @@
+#pragma once
+
+// A scene ready to render: render settings, materials, lights, and every object as a world-
+// space triangle mesh (NURBS patches already tessellated, transforms applied) or an exact
+// sphere. Built from a scene file by parse::loadScene; the renderer reads nothing else.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/source_loc.h"
+#include "geometry/triangle_mesh.h"
+
+namespace flypath::scene {
+
+struct RenderSettings {
+  int width = 1280;
+  int height = 720;
+  int samplesPerPixel = 16;
+  int maxBounces = 4;  // 0: camera ray plus next-event shadow rays, no indirect bounce
+  glm::dvec3 background{0.05, 0.05, 0.08};  // linear RGB radiance of rays that escape
+  unsigned long long seed = 0;              // the sampler's seed
+  // Animated: the noise pattern changes from frame to frame (frame number in the hash);
+  // fixed: every frame uses the same pattern.
+  enum class SeedMode { Animated, Fixed } seedMode = SeedMode::Animated;
+  double exposure = 0.0;  // stops, for tone-mapped outputs (PNG, JPEG, TIFF)
+};
+
+// A GGX-style specular lobe over a diffuse base.
+struct Material {
+  std::string name;
+  glm::dvec3 color{0.8, 0.8, 0.8};  // linear RGB albedo (base colour for metals)
+  double roughness = 0.5;           // 0 (mirror) ... 1
+  double metallic = 0.0;            // 0 (dielectric, diffuse + specular) ... 1 (metal)
+  glm::dvec3 emission{0.0};         // linear RGB emitted radiance
+};
+
+enum class LightType { Sun, Point };
+
+struct Light {
+  LightType type = LightType::Sun;
+  glm::dvec3 direction{0.0, 0.0, -1.0};  // sun: unit direction the light travels
+  glm::dvec3 position{0.0};              // point light
+  glm::dvec3 color{1.0};
+  // Sun: irradiance (W/m^2-like) on a surface facing it; point: radiant intensity, so the
+  // irradiance at distance d facing it is intensity / d^2.
+  double intensity = 1.0;
+  double angleDegrees = 0.5;  // sun: apparent angular diameter (soft shadows); 0 = hard
+};
+
+enum class ObjectKind { NurbsPatch, Mesh, Sphere, Plane };
+
+struct SceneObject {
+  std::string name;  // "objects[3]" or the object's `name`
+  ObjectKind kind = ObjectKind::Mesh;
+  int material = 0;  // index into Scene::materials
+  // World-space triangles (for every kind; a sphere's is its tessellation, used by tools
+  // such as `tessellate` and plots, while the renderer may trace the exact sphere below).
+  geometry::TriangleMesh mesh;
+  // The largest measured distance between the exact surface and `mesh`, in world units
+  // (0 for meshes and planes, which are exact).
+  double maxDeviation = 0.0;
+  struct Sphere {
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+  };
+  std::optional<Sphere> sphere;  // exact sphere, world space
+  SourceLoc source;
+};
+
+struct Scene {
+  std::string file;
+  RenderSettings render;
+  std::vector<Material> materials;
+  std::vector<Light> lights;
+  std::vector<SceneObject> objects;
+};
+
+}  // namespace flypath::scene

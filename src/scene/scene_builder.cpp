@@ -1,0 +1,97 @@
+#include "scene/scene_builder.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "core/error.h"
+#include "geometry/mesh_import.h"
+#include "geometry/primitives.h"
+#include "geometry/surface_tessellator.h"
+#include "geometry/triangle_mesh.h"
+
+namespace flypath::scene {
+
+namespace {
+
+// Builds one object's world-space mesh (and exact sphere), or throws Error at its entry.
+SceneObject buildObject(const ObjectDescription& description) {
+  SceneObject object;
+  object.name = description.name;
+  object.kind = description.kind;
+  object.material = description.material;
+  object.source = description.source;
+  const glm::dmat4 worldFromObject = description.transform.worldFromObject();
+  const double stretch = geometry::maxStretch(worldFromObject);
+
+  if (const auto* nurbs = std::get_if<NurbsShape>(&description.shape)) {
+    // The tolerance is in world units: tessellate finer by the transform's largest stretch.
+    geometry::TessellationOptions options = nurbs->tessellation;
+    options.tolerance /= stretch;
+    geometry::Tessellation tessellation =
+        geometry::tessellate(nurbs->patches, options, object.name);
+    object.mesh = std::move(tessellation.mesh);
+    object.maxDeviation = tessellation.maxDeviation * stretch;
+  } else if (const auto* mesh = std::get_if<MeshShape>(&description.shape)) {
+    object.mesh = geometry::importMesh(mesh->file, description.source).mesh;
+  } else if (const auto* sphere = std::get_if<SphereShape>(&description.shape)) {
+    // The exact sphere for the renderer; its tessellation for everything else. A transform
+    // that does not scale uniformly would make it an ellipsoid: keep the mesh only then.
+    geometry::TessellationOptions options;
+    options.tolerance =
+        (sphere->tolerance > 0 ? sphere->tolerance : 1e-3 * sphere->radius) / stretch;
+    geometry::Tessellation tessellation = geometry::sphereMesh(
+        sphere->center, sphere->radius, options, object.name, description.source);
+    object.mesh = std::move(tessellation.mesh);
+    object.maxDeviation = tessellation.maxDeviation * stretch;
+    const glm::dvec3 center = glm::dvec3(worldFromObject * glm::dvec4(sphere->center, 1.0));
+    const double sx = glm::length(glm::dvec3(worldFromObject[0]));
+    const double sy = glm::length(glm::dvec3(worldFromObject[1]));
+    const double sz = glm::length(glm::dvec3(worldFromObject[2]));
+    if (std::abs(sx - sy) <= 1e-12 * sx && std::abs(sx - sz) <= 1e-12 * sx)
+      object.sphere = SceneObject::Sphere{center, sphere->radius * sx};
+  } else {
+    const auto& plane = std::get<PlaneShape>(description.shape);
+    object.mesh = geometry::planeMesh(plane.point, plane.normal, plane.size, 1, object.name,
+                                      description.source)
+                      .mesh;
+  }
+  object.mesh.name = object.name;
+  geometry::transformMesh(object.mesh, worldFromObject);
+  // Nothing non-finite or degenerate reaches a renderer (Embree would drop it silently).
+  geometry::removeDegenerateTriangles(object.mesh);
+  if (auto problem = geometry::meshProblem(object.mesh))
+    throw Error(description.source, object.name + ": " + *problem);
+  if (object.mesh.triangleCount() == 0)
+    throw Error(description.source, object.name + " has no triangles to render");
+  return object;
+}
+
+}  // namespace
+
+Scene buildScene(const SceneDescription& description, const BuildProgress& progress) {
+  Scene scene;
+  scene.file = description.file;
+  scene.render = description.render;
+  scene.materials = description.materials;
+  scene.lights = description.lights;
+  scene.objects.reserve(description.objects.size());
+  for (size_t i = 0; i < description.objects.size(); ++i) {
+    const ObjectDescription& object = description.objects[i];
+    try {
+      scene.objects.push_back(buildObject(object));
+    } catch (const IoError&) {
+      throw;
+    } catch (const Error& e) {
+      // Errors from geometry name the problem; the scene file says where.
+      std::vector<Diagnostic> located;
+      for (const Diagnostic& d : e.diagnostics())
+        located.push_back(Diagnostic{d.loc.line > 0 ? d.loc : object.source, d.message});
+      throw Error(std::move(located));
+    }
+    if (progress) progress(i, description.objects.size(), scene.objects.back());
+  }
+  return scene;
+}
+
+}  // namespace flypath::scene

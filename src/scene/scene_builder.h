@@ -1,0 +1,19 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "scene/scene.h"
+#include "scene/scene_description.h"
+
+namespace flypath::scene {
+
+// Called after each object is built: (index, count, the built object).
+using BuildProgress = std::function<void(size_t, size_t, const SceneObject&)>;
+
+// Tessellates the patches, loads the meshes and makes the primitives of `description`, applies
+// the transforms, and checks every mesh (no NaN, no degenerate triangle reaches a renderer).
+// Throws Error located at the object's entry in the scene file.
+Scene buildScene(const SceneDescription& description, const BuildProgress& progress = {});
+
+}  // namespace flypath::scene

@@ -1,0 +1,124 @@
+#pragma once
+
+// Running the real `flypath` program (FLYPATH_BINARY) in end-to-end tests: a fixture with a
+// fresh work folder under the system's temporary directory, and small text helpers.
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace flypath::testing {
+
+namespace fs = std::filesystem;
+
+const char* const kHeader = "frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed";
+const std::vector<std::string> kColumns = {"frame", "time", "t",  "s",  "x",  "y",  "z",
+                                           "gx",    "gy",   "gz", "ux", "uy", "uz", "speed"};
+
+inline std::string examplePath(const std::string& name) {
+  return std::string(FLYPATH_SOURCE_DIR) + "/paths/" + name;
+}
+
+inline std::string readFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline void writeFile(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+}
+
+inline std::string shellQuote(const std::string& word) {
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> result;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) result.push_back(line);
+  return result;
+}
+
+inline std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, separator)) fields.push_back(field);
+  if (!line.empty() && line.back() == separator) fields.push_back("");
+  return fields;
+}
+
+// The whole text must be a number; returns NaN otherwise.
+inline double parseNumber(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  return (!text.empty() && end == text.c_str() + text.size()) ? value : NAN;
+}
+
+struct RunResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string describe(const RunResult& run) {
+  return "status " + std::to_string(run.status) + "\nstdout:\n" + run.out.substr(0, 2000) +
+         "\nstderr:\n" + run.err;
+}
+
+class FlypathCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string name = std::string("flypath_cli_test_") + std::to_string(::getpid()) + "_" +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    root_ = fs::temp_directory_path() / name;
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "io");
+    work_ = root_ / "work";
+    fs::create_directories(work_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // Runs flypath with `args`, capturing its output streams and exit status.
+  RunResult run(const std::vector<std::string>& args) const {
+    std::string command = shellQuote(FLYPATH_BINARY);
+    for (const std::string& arg : args) command += " " + shellQuote(arg);
+    const fs::path out = root_ / "io" / "stdout";
+    const fs::path err = root_ / "io" / "stderr";
+    command += " >" + shellQuote(out.string()) + " 2>" + shellQuote(err.string());
+    const int raw = std::system(command.c_str());
+    RunResult result;
+    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    result.out = readFile(out);
+    result.err = readFile(err);
+    return result;
+  }
+
+  // The names in the work folder.
+  std::set<std::string> workFiles() const {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(work_))
+      names.insert(entry.path().filename().string());
+    return names;
+  }
+
+  fs::path root_;
+  fs::path work_;  // the folder the tests write into
+};
+
+}  // namespace flypath::testing
