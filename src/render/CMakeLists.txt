@@ -1,0 +1,20 @@
+# The renderer: Embree 3 path tracing over TBB. No YAML, no OpenImageIO; the only module that
+# knows Embree and TBB (both stay private: callers see render/renderer.h alone).
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+
+add_library(flypath_render
+  embree_device.cpp
+  embree_scene.cpp
+  frame_renderer.cpp
+  light_sampling.cpp
+  material_bsdf.cpp
+  path_tracer.cpp
+  pinhole_camera.cpp
+  render_options.cpp
+  renderer.cpp
+  specular_albedo.cpp)
+target_include_directories(flypath_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(flypath_render
+  PUBLIC flypath_scene flypath_geometry flypath_path flypath_core flypath_glm
+  PRIVATE embree TBB::tbb flypath_warnings)

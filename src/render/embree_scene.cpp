@@ -1,0 +1,162 @@
+#include "render/embree_scene.h"
+
+#include <cmath>
+#include <string>
+
+#include <glm/common.hpp>
+
+#include "core/error.h"
+
+namespace flypath::render {
+
+namespace {
+
+bool finite(const glm::dvec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+[[noreturn]] void objectError(const scene::SceneObject& object, const std::string& message) {
+  throw Error(object.source, "object '" + object.name + "': " + message);
+}
+
+}  // namespace
+
+EmbreeScene::EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool exactSpheres) {
+  scene_.reset(rtcNewScene(device.handle()));
+  device.throwIfError("creating the scene");
+  // Static geometry, medium quality: the BVH is built once per sequence and Embree's
+  // medium-quality builder is deterministic, so frames do not depend on the thread count.
+  rtcSetSceneFlags(handle(), RTC_SCENE_FLAG_NONE);
+  rtcSetSceneBuildQuality(handle(), RTC_BUILD_QUALITY_MEDIUM);
+
+  buffers_.reserve(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const scene::SceneObject& object = scene.objects[i];
+    if (object.material < 0 || std::size_t(object.material) >= scene.materials.size())
+      objectError(object, "material index " + std::to_string(object.material) +
+                              " is out of range; the scene has " +
+                              std::to_string(scene.materials.size()) + " materials");
+    if (exactSpheres && object.sphere)
+      addSphere(device.handle(), object, int(i));
+    else
+      addMesh(device.handle(), object, int(i));
+    device.throwIfError(("adding object '" + object.name + "'").c_str());
+  }
+
+  rtcCommitScene(handle());
+  device.throwIfError("building the scene");
+  if (!records_.empty()) {
+    RTCBounds bounds;
+    rtcGetSceneBounds(handle(), &bounds);
+    lower_ = glm::vec3(bounds.lower_x, bounds.lower_y, bounds.lower_z);
+    upper_ = glm::vec3(bounds.upper_x, bounds.upper_y, bounds.upper_z);
+  }
+}
+
+void EmbreeScene::attach(RTCGeometry geometry, GeometryRecord record) {
+  rtcCommitGeometry(geometry);
+  // Explicit IDs, so that records_[geomID] is the table lookup the tracer relies on.
+  rtcAttachGeometryByID(handle(), geometry, unsigned(records_.size()));
+  // The scene holds the geometry from here on.
+  rtcReleaseGeometry(geometry);
+  records_.push_back(record);
+}
+
+void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, int objectIndex) {
+  const geometry::TriangleMesh& mesh = object.mesh;
+  if (mesh.triangles.empty()) return;  // nothing to trace; Embree rejects empty buffers
+  const std::size_t vertexCount = mesh.positions.size();
+  if (!mesh.normals.empty() && mesh.normals.size() != vertexCount)
+    objectError(object, "the mesh has " + std::to_string(mesh.normals.size()) + " normals for " +
+                            std::to_string(vertexCount) + " vertices; one per vertex or none");
+
+  MeshBuffers buffers;
+  // One float of padding: Embree loads each vertex as 16 bytes.
+  buffers.positions.resize(3 * vertexCount + 1, 0.0f);
+  for (std::size_t v = 0; v < vertexCount; ++v) {
+    const glm::dvec3& p = mesh.positions[v];
+    // Embree silently drops primitives with a non-finite corner; say so instead.
+    if (!finite(p))
+      objectError(object, "vertex " + std::to_string(v) +
+                              " has a non-finite position; positions must be finite");
+    const glm::vec3 q(p);
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+      objectError(object, "vertex " + std::to_string(v) +
+                              " lies beyond single precision; coordinates must be below 3e38");
+    buffers.positions[3 * v + 0] = q.x;
+    buffers.positions[3 * v + 1] = q.y;
+    buffers.positions[3 * v + 2] = q.z;
+  }
+  buffers.indices.resize(3 * mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const unsigned index = mesh.triangles[t][k];
+      if (index >= vertexCount)
+        objectError(object, "triangle " + std::to_string(t) + " refers to vertex " +
+                                std::to_string(index) + "; the mesh has " +
+                                std::to_string(vertexCount) + " vertices");
+      buffers.indices[3 * t + k] = index;
+    }
+  if (!mesh.normals.empty()) {
+    buffers.normals.resize(3 * vertexCount);
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+      // A broken normal becomes 0, which shading replaces by the geometric normal.
+      const glm::dvec3& n = mesh.normals[v];
+      const bool usable = finite(n) && glm::length(n) > 1e-12;
+      const glm::vec3 unit = usable ? glm::vec3(glm::normalize(n)) : glm::vec3(0.0f);
+      buffers.normals[3 * v + 0] = unit.x;
+      buffers.normals[3 * v + 1] = unit.y;
+      buffers.normals[3 * v + 2] = unit.z;
+    }
+  }
+
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                             buffers.positions.data(), 0, 3 * sizeof(float), vertexCount);
+  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                             buffers.indices.data(), 0, 3 * sizeof(std::uint32_t),
+                             mesh.triangles.size());
+
+  GeometryRecord record;
+  record.kind = GeometryKind::Triangles;
+  record.object = objectIndex;
+  record.material = object.material;
+  record.primitiveCount = mesh.triangles.size();
+  record.positions = buffers.positions.data();
+  record.indices = buffers.indices.data();
+  record.normals = buffers.normals.empty() ? nullptr : buffers.normals.data();
+  buffers_.push_back(std::move(buffers));  // moving a vector keeps its storage in place
+  attach(geometry, record);
+  triangles_ += mesh.triangles.size();
+}
+
+void EmbreeScene::addSphere(RTCDevice device, const scene::SceneObject& object, int objectIndex) {
+  const scene::SceneObject::Sphere& sphere = *object.sphere;
+  if (!finite(sphere.center)) objectError(object, "the sphere's centre is not finite; it must be");
+  if (!(std::isfinite(sphere.radius) && sphere.radius > 0.0))
+    objectError(object, "the sphere's radius is " + std::to_string(sphere.radius) +
+                            "; it must be finite and > 0");
+
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* point = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+  if (!point) {
+    rtcReleaseGeometry(geometry);
+    return;  // the error callback has the reason; the caller throws it
+  }
+  GeometryRecord record;
+  record.kind = GeometryKind::Sphere;
+  record.object = objectIndex;
+  record.material = object.material;
+  record.primitiveCount = 1;
+  record.center = glm::vec3(sphere.center);
+  record.radius = float(sphere.radius);
+  point[0] = record.center.x;
+  point[1] = record.center.y;
+  point[2] = record.center.z;
+  point[3] = record.radius;
+  attach(geometry, record);
+  ++spheres_;
+}
+
+}  // namespace flypath::render

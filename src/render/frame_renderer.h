@@ -1,0 +1,37 @@
+#pragma once
+
+// One frame over the worker threads: the image is cut into kTileSize x kTileSize tiles, which
+// tbb::parallel_for hands to the threads of a task arena of the requested size; every thread
+// keeps one PathTracer. Tiles write disjoint pixels, so no locks or atomics touch the film.
+
+#include <memory>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/task_arena.h>
+
+#include "render/film.h"
+#include "render/path_tracer.h"
+
+namespace flypath::render {
+
+class FrameRenderer {
+ public:
+  FrameRenderer(const SceneContext& scene, tbb::task_arena& arena);
+
+  // Renders every tile of `film` (already sized frame.width x frame.height) and returns what
+  // it cost, summed over the tiles.
+  TileStats render(const FrameContext& frame, Film& film);
+
+ private:
+  struct Worker {
+    explicit Worker(const SceneContext& scene) : tracer(scene) {}
+    PathTracer tracer;
+    TileStats stats;
+  };
+
+  const SceneContext& scene_;
+  tbb::task_arena& arena_;
+  tbb::enumerable_thread_specific<Worker> workers_;
+};
+
+}  // namespace flypath::render

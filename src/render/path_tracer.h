@@ -1,0 +1,121 @@
+#pragma once
+
+// The path tracer: renders one image tile, every sample of every pixel, as a wavefront. All
+// paths of a tile advance one bounce at a time, so that each kind of ray is traced in full
+// 16-wide Embree packets: camera rays as coherent 4x4-pixel packets, then per bounce the
+// shadow rays of next-event estimation (coherent at the camera-ray hits, incoherent later)
+// and the BSDF-sampled rays (incoherent), compacted into packets. (Measured on the probe's
+// scene: incoherent packets beat single rays and rtcIntersect1M streams for bounce rays by
+// 2-8 %; for camera rays 4x4 packets and 256-ray coherent streams were even.)
+//
+// Estimator: unidirectional path tracing with next-event estimation at every vertex (each
+// sun and point light, plus one emitting primitive chosen by power) and multiple importance
+// sampling, power heuristic, between light and BSDF sampling for sun discs and emitters
+// (PBRT 4th ed., 13.4). max_bounces B: vertices 0 ... B do next-event estimation, and BSDF
+// rays leave vertices 0 ... B-1 (B = 0: camera rays and their shadow rays only); the last
+// vertex weights its light samples 1, since no BSDF ray leaves it. Russian roulette from
+// options.russianRouletteStartBounce on, with survival probability min(1, max throughput).
+//
+// Determinism: a sample's random numbers depend only on (seed, frame, pixel, sample,
+// dimension) (sampler.h); the paths of a tile are processed, and their contributions summed,
+// in an order fixed by the tile alone; each pixel sums its samples in sample order. Tiles
+// write disjoint pixels, so a frame is bit-identical whatever the threads do.
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <glm/vec3.hpp>
+
+#include "render/embree_scene.h"
+#include "render/film.h"
+#include "render/light_sampling.h"
+#include "render/material_bsdf.h"
+#include "render/pinhole_camera.h"
+#include "render/sampler.h"
+
+namespace flypath::render {
+
+// Side of the square tiles the frame is cut into, and so the most paths in flight per tile.
+inline constexpr int kTileSize = 16;
+
+// What stays the same for every frame of a Renderer.
+struct SceneContext {
+  RTCScene scene = nullptr;
+  const EmbreeScene* geometry = nullptr;
+  const std::vector<ShadingMaterial>* materials = nullptr;
+  const LightSampler* lights = nullptr;
+  glm::vec3 background{0.0f};
+};
+
+// What one frame adds.
+struct FrameContext {
+  PinholeCamera::RayBasis camera;
+  int width = 0;
+  int height = 0;
+  int samplesPerPixel = 1;
+  int maxBounces = 0;
+  int russianRouletteStartBounce = 3;
+  bool transparentBackground = false;  // see RenderOptions
+  std::uint64_t frameKey = 0;  // SampleStream::frameKey(seed, frame or 0 for a fixed pattern)
+};
+
+// What rendering tiles cost; summed over the tiles of a frame.
+struct TileStats {
+  RayCounts rays;
+  PhaseSeconds seconds;
+};
+
+// One per worker thread: it keeps its buffers from tile to tile.
+class PathTracer {
+ public:
+  explicit PathTracer(const SceneContext& scene);
+
+  // Renders the pixels [x0, x1) x [y0, y1) of `film` (at most kTileSize on a side) and adds
+  // its costs to `stats`.
+  void renderTile(const FrameContext& frame, int x0, int y0, int x1, int y1, Film& film,
+                  TileStats& stats);
+
+ private:
+  struct Path {
+    SampleStream random;
+    glm::vec3 origin{0.0f};
+    glm::vec3 direction{0.0f};  // unit
+    glm::vec3 throughput{1.0f};
+    glm::vec3 radiance{0.0f};
+    float bsdfPdf = 0.0f;  // density of the sample that chose `direction`; 0 for camera rays
+    // The hit of the last traced ray.
+    unsigned geomID = RTC_INVALID_GEOMETRY_ID;
+    unsigned primID = 0;
+    float t = 0.0f;  // hit distance along the unit direction
+    float u = 0.0f, v = 0.0f;
+    glm::vec3 ng{0.0f};  // Embree's unnormalized geometric normal
+    bool cameraHit = false;
+    bool inside = false;  // the pixel lies in the image
+  };
+
+  struct ShadowRay {
+    glm::vec3 origin;
+    glm::vec3 direction;
+    float tfar;
+    glm::vec3 contribution;  // added to the path's radiance when the ray is unoccluded
+    int path;
+  };
+
+  void traceCameraRays(const FrameContext& frame, int sample, int x0, int y0, int x1, int y1);
+  void shadeVertices(const FrameContext& frame, int bounce);
+  void traceShadowRays(bool coherent);
+  void traceBounceRays();
+
+  const SceneContext& scene_;
+  std::vector<Path> paths_;      // one per pixel of the tile, row by row
+  std::vector<int> active_;      // paths whose ray has been traced and is to be shaded
+  std::vector<int> continuing_;  // paths that go on to the next bounce
+  std::vector<ShadowRay> shadowRays_;
+  std::vector<glm::vec3> sumRadiance_;  // per pixel of the tile, over its samples
+  std::vector<float> sumCoverage_;
+  RayCounts rays_;
+};
+
+}  // namespace flypath::render

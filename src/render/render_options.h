@@ -1,0 +1,57 @@
+#pragma once
+
+// What a render may change about a scene's own settings: the command-line overrides, the
+// sampling seed and the thread count. Unset overrides keep the scene's values.
+
+#include <cstdint>
+#include <optional>
+
+#include "scene/scene.h"
+
+namespace flypath::render {
+
+// Animated: the frame number enters every sample's random numbers, so the noise changes from
+// frame to frame; Fixed: the same pattern every frame (a still camera renders identical
+// frames).
+using SeedMode = scene::RenderSettings::SeedMode;
+
+struct RenderOptions {
+  std::optional<int> samplesPerPixel;  // >= 1; default scene.render.samplesPerPixel
+  std::optional<int> maxBounces;       // >= 0; default scene.render.maxBounces
+  std::optional<int> width;            // pixels, >= 1; default scene.render.width
+  std::optional<int> height;           // pixels, >= 1; default scene.render.height
+  // Any value; with the frame, pixel and sample index it determines every random number.
+  std::optional<std::uint64_t> seed;  // default scene.render.seed
+  std::optional<SeedMode> seedMode;   // default scene.render.seedMode
+  int threads = 0;  // worker threads for building and tracing, >= 0; 0 = all hardware threads
+  // Trace SceneObject::sphere exactly (Embree's round points); false traces its tessellation.
+  bool exactSpheres = true;
+  // The film's alpha (associated, as image/float_image.h expects). false: an opaque film,
+  // camera rays that miss show the background (and sun discs), alpha 1 everywhere. true: a
+  // transparent film, alpha = coverage, the fraction of a pixel's camera rays that hit
+  // geometry, and the colour only what they hit (for compositing). Either way rays that
+  // bounce off geometry see the background as light.
+  bool transparentBackground = false;
+  // Russian roulette may end a path from this bounce on (>= 1); earlier bounces always
+  // continue, so short paths, which carry most of the light, are never cut.
+  int russianRouletteStartBounce = 3;
+};
+
+// The settings a frame is rendered with: the scene's, with the options applied.
+struct ResolvedSettings {
+  int width = 0;
+  int height = 0;
+  int samplesPerPixel = 0;
+  int maxBounces = 0;
+  std::uint64_t seed = 0;
+  SeedMode seedMode = SeedMode::Animated;
+  int threads = 0;  // the actual worker count (options.threads, or the hardware's)
+};
+
+// Applies `options` to `settings` and checks the result. Throws flypath::Error, located at
+// "render options", naming the offending value when one is out of range ("the number of
+// samples per pixel is 0; it must be >= 1").
+ResolvedSettings resolveSettings(const scene::RenderSettings& settings,
+                                 const RenderOptions& options);
+
+}  // namespace flypath::render

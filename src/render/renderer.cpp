@@ -1,0 +1,124 @@
+#include "render/renderer.h"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <tbb/task_arena.h>
+
+#include "core/error.h"
+#include "render/embree_device.h"
+#include "render/embree_scene.h"
+#include "render/frame_renderer.h"
+#include "render/light_sampling.h"
+#include "render/material_bsdf.h"
+#include "render/path_tracer.h"
+#include "render/pinhole_camera.h"
+#include "render/sampler.h"
+
+namespace flypath::render {
+
+using Clock = std::chrono::steady_clock;
+
+// Declared in the order of construction; destroyed in reverse, so the per-thread tracers go
+// before the scene they trace and the scene before its device.
+struct Renderer::Impl {
+  Impl(const scene::Scene& scene, const RenderOptions& options)
+      : options(options),
+        settings(resolveSettings(scene.render, options)),
+        arena(settings.threads) {
+    materials.reserve(scene.materials.size());
+    for (const scene::Material& material : scene.materials)
+      materials.push_back(makeShadingMaterial(material, scene.file));
+
+    const Clock::time_point start = Clock::now();
+    // Inside the arena, so that Embree's TBB-parallel build uses the requested threads.
+    arena.execute(
+        [&] { embreeScene = std::make_unique<EmbreeScene>(device, scene, options.exactSpheres); });
+    stats.sceneBuildSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    lights = std::make_unique<LightSampler>(scene, *embreeScene, materials);
+
+    context.scene = embreeScene->handle();
+    context.geometry = embreeScene.get();
+    context.materials = &materials;
+    context.lights = lights.get();
+    context.background = glm::vec3(scene.render.background);
+    frames = std::make_unique<FrameRenderer>(context, arena);
+
+    stats.triangles = embreeScene->triangleCount();
+    stats.spheres = embreeScene->sphereCount();
+    stats.emissivePrimitives = lights->emitterCount();
+    stats.threads = settings.threads;
+  }
+
+  RenderOptions options;
+  ResolvedSettings settings;
+  tbb::task_arena arena;
+  EmbreeDevice device;
+  std::vector<ShadingMaterial> materials;
+  std::unique_ptr<EmbreeScene> embreeScene;
+  std::unique_ptr<LightSampler> lights;
+  SceneContext context;
+  std::unique_ptr<FrameRenderer> frames;
+  RenderStats stats;
+};
+
+Renderer::Renderer(const scene::Scene& scene, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>(scene, options)) {}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+const ResolvedSettings& Renderer::settings() const {
+  return impl_->settings;
+}
+
+RenderStats Renderer::stats() const {
+  RenderStats stats = impl_->stats;
+  stats.embreeBytes = impl_->device.bytesInUse();
+  stats.embreePeakBytes = impl_->device.peakBytes();
+  return stats;
+}
+
+Film Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber) {
+  Film film;
+  renderFrame(camera, fovYDegrees, frameNumber, film);
+  return film;
+}
+
+void Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber,
+                           Film& film) {
+  Impl& impl = *impl_;
+  const ResolvedSettings& s = impl.settings;
+  if (frameNumber < 0)
+    throw Error(SourceLoc{"render", 0, 0},
+                "the frame number is " + std::to_string(frameNumber) + "; it must be >= 0");
+  const PinholeCamera pinhole(camera, fovYDegrees, s.width, s.height);
+  if (film.width != s.width || film.height != s.height) film = Film(s.width, s.height);
+
+  FrameContext frame;
+  frame.camera = pinhole.rayBasis();
+  frame.width = s.width;
+  frame.height = s.height;
+  frame.samplesPerPixel = s.samplesPerPixel;
+  frame.maxBounces = s.maxBounces;
+  frame.russianRouletteStartBounce = impl.options.russianRouletteStartBounce;
+  frame.transparentBackground = impl.options.transparentBackground;
+  frame.frameKey = SampleStream::frameKey(
+      s.seed, s.seedMode == SeedMode::Animated ? std::uint32_t(frameNumber) : 0u);
+
+  const Clock::time_point start = Clock::now();
+  const TileStats tiles = impl.frames->render(frame, film);
+  impl.device.throwIfError("rendering a frame");
+
+  RenderStats& stats = impl.stats;
+  stats.frameSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  stats.threadSeconds = tiles.seconds;
+  stats.rays = tiles.rays;
+  ++stats.frames;
+  stats.totalFrameSeconds += stats.frameSeconds;
+  stats.totalRays += tiles.rays;
+}
+
+}  // namespace flypath::render

@@ -1,0 +1,55 @@
+#pragma once
+
+// The renderer's public face: build once from a scene, then render frames along a path.
+//
+//   render::Renderer renderer(scene, options);          // device, BVH, lights: once
+//   for (const path::CameraFrame& frame : sampled.frames)
+//     write(renderer.renderFrame(frame, fovYDegrees, frame.frame));
+//
+// Embree and TBB stay behind this header (callers need neither). A frame depends only on the
+// scene, the options (not their thread count), the camera and the frame number: frames may
+// be rendered in any order, by any number of threads or processes, and come out
+// bit-identical, for the same build on the same kind of CPU (Embree picks its kernels by
+// instruction set, and their rounding may differ between, say, AVX2 and AVX-512).
+//
+// One frame at a time per Renderer: renderFrame uses all of the Renderer's threads itself
+// and is not to be called concurrently on one object.
+
+#include <memory>
+
+#include "path/camera_frame.h"
+#include "render/film.h"
+#include "render/render_options.h"
+#include "scene/scene.h"
+
+namespace flypath::render {
+
+class Renderer {
+ public:
+  // Checks the options and the scene (materials, lights, meshes), creates the Embree device
+  // and builds the scene. Throws flypath::Error naming what is wrong (located at the object
+  // for bad geometry), and for any error Embree reports. The scene is copied where the
+  // renderer needs it; `scene` may go away afterwards.
+  explicit Renderer(const scene::Scene& scene, const RenderOptions& options = {});
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+
+  // Renders the frame seen by the pinhole camera at `camera` with vertical field of view
+  // fovYDegrees (0 < fov < 180). `frameNumber` (>= 0) seeds the noise when the seed mode is
+  // Animated. Throws flypath::Error for a bad camera or field of view, or an Embree error.
+  Film renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber);
+  // The same into an existing film (resized when needed), saving the allocation per frame.
+  void renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber,
+                   Film& film);
+
+  const ResolvedSettings& settings() const;
+  // Scene build figures, and the last frame's and all frames' costs.
+  RenderStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace flypath::render

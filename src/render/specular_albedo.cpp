@@ -1,0 +1,90 @@
+#include "render/specular_albedo.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/ggx.h"
+
+namespace flypath::render {
+
+namespace {
+
+constexpr int kStrata = 32;  // kStrata^2 samples per node
+
+// A and B at one (mu, alpha) node: the mean of G2/G1 weighted by 1 - (1 - wo.h)^5 and by
+// (1 - wo.h)^5 over visible normals, which is the estimator of E with f0 = 1 and f0 = 0 parts.
+SpecularAlbedo::Terms integrate(float mu, float alpha) {
+  const glm::vec3 wo(std::sqrt(std::max(0.0f, 1.0f - mu * mu)), 0.0f, mu);
+  const float lambdaO = ggx::lambda(mu, alpha);
+  double a = 0.0, b = 0.0;
+  for (int s = 0; s < kStrata; ++s)
+    for (int t = 0; t < kStrata; ++t) {
+      const float u1 = (float(s) + 0.5f) / kStrata;
+      const float u2 = (float(t) + 0.5f) / kStrata;
+      const glm::vec3 h = ggx::sampleVisibleNormal(wo, alpha, u1, u2);
+      const float cosD = glm::dot(wo, h);
+      const glm::vec3 wi = 2.0f * cosD * h - wo;
+      if (wi.z <= 0.0f) continue;  // reflected below the surface: lost
+      const float weight = (1.0f + lambdaO) / (1.0f + lambdaO + ggx::lambda(wi.z, alpha));
+      const float s5 = ggx::schlickWeight(cosD);
+      a += double(weight) * (1.0 - s5);
+      b += double(weight) * s5;
+    }
+  const double n = double(kStrata) * kStrata;
+  return {float(a / n), float(b / n)};
+}
+
+}  // namespace
+
+SpecularAlbedo::SpecularAlbedo() {
+  for (int j = 0; j < kRoughnessCount; ++j) {
+    const float alpha = ggx::alphaFromRoughness(float(j) / float(kRoughnessCount - 1));
+    for (int i = 0; i < kMuCount; ++i)
+      table_[j * kMuCount + i] = integrate((float(i) + 0.5f) / kMuCount, alpha);
+  }
+  // The averages of the interpolated table (midpoint rule; the integrand is piecewise
+  // quadratic in mu, so 512 points leave an error far below the table's own).
+  constexpr int kSteps = 512;
+  for (int j = 0; j < kRoughnessCount; ++j) {
+    const Row row{std::min(j, kRoughnessCount - 2), j == kRoughnessCount - 1 ? 1.0f : 0.0f};
+    double a = 0.0, b = 0.0;
+    for (int k = 0; k < kSteps; ++k) {
+      const float mu = (float(k) + 0.5f) / kSteps;
+      const Terms e = directional(row, mu);
+      a += 2.0 * double(e.a) * mu;
+      b += 2.0 * double(e.b) * mu;
+    }
+    average_[j] = {float(a / kSteps), float(b / kSteps)};
+  }
+}
+
+const SpecularAlbedo& SpecularAlbedo::instance() {
+  static const SpecularAlbedo tables;  // C++11 guarantees a thread-safe, single initialization
+  return tables;
+}
+
+SpecularAlbedo::Row SpecularAlbedo::row(float roughness) {
+  const float y = std::clamp(roughness, 0.0f, 1.0f) * float(kRoughnessCount - 1);
+  const int j0 = std::min(int(y), kRoughnessCount - 2);
+  return {j0, y - float(j0)};
+}
+
+SpecularAlbedo::Terms SpecularAlbedo::directional(const Row& row, float mu) const {
+  const float x = std::clamp(mu * kMuCount - 0.5f, 0.0f, float(kMuCount - 1));
+  const int i0 = std::min(int(x), kMuCount - 2);
+  const float wi = x - float(i0);
+  const Terms* r0 = &table_[row.j0 * kMuCount + i0];
+  const Terms* r1 = r0 + kMuCount;
+  const float w00 = (1.0f - row.wj) * (1.0f - wi), w01 = (1.0f - row.wj) * wi;
+  const float w10 = row.wj * (1.0f - wi), w11 = row.wj * wi;
+  return {w00 * r0[0].a + w01 * r0[1].a + w10 * r1[0].a + w11 * r1[1].a,
+          w00 * r0[0].b + w01 * r0[1].b + w10 * r1[0].b + w11 * r1[1].b};
+}
+
+SpecularAlbedo::Terms SpecularAlbedo::average(const Row& row) const {
+  const Terms& e0 = average_[row.j0];
+  const Terms& e1 = average_[row.j0 + 1];
+  return {(1.0f - row.wj) * e0.a + row.wj * e1.a, (1.0f - row.wj) * e0.b + row.wj * e1.b};
+}
+
+}  // namespace flypath::render

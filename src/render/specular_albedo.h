@@ -1,0 +1,49 @@
+#pragma once
+
+// The directional albedo of the GGX specular lobe, E(mu, alpha, f0) = the fraction of light
+// arriving from a direction with cos(theta) = mu that the lobe reflects (single scattering).
+// Schlick's Fresnel is affine in f0, so E = f0 A(mu, r) + B(mu, r) with two tables over mu and
+// the roughness r (the split of Karis, "Real Shading in Unreal Engine 4", 2013). The BSDF
+// uses them to give the diffuse base exactly the energy the specular lobe leaves (Kelemen and
+// Szirmay-Kalos 2001) and to restore the energy a rough metal loses to multiple scattering
+// (Kulla and Conty, "Revisiting Physically Based Shading at Imageworks", 2017).
+
+#include <array>
+
+namespace flypath::render {
+
+class SpecularAlbedo {
+ public:
+  static constexpr int kMuCount = 32;         // mu nodes at (i + 0.5) / kMuCount
+  static constexpr int kRoughnessCount = 33;  // roughness nodes at j / (kRoughnessCount - 1)
+
+  struct Terms {
+    float a = 0.0f;  // E = f0 * a + b
+    float b = 0.0f;
+  };
+
+  // The tables, computed on first use (about 30 ms; thread-safe), by stratified sampling of
+  // visible normals: 1024 samples per node, the same in every process.
+  static const SpecularAlbedo& instance();
+
+  // A row of the table at one roughness, for a material to keep.
+  struct Row {
+    int j0 = 0;
+    float wj = 0.0f;  // weight of node j0 + 1
+  };
+  static Row row(float roughness);
+
+  // E's terms at mu = cos(theta) in [0, 1] (bilinear, clamped at the ends).
+  Terms directional(const Row& row, float mu) const;
+  // The cosine-weighted hemispherical average 2 * integral of E(mu) mu dmu, of the same
+  // interpolated table, so that diffuse and multiple-scattering lobes built from it conserve
+  // energy exactly.
+  Terms average(const Row& row) const;
+
+ private:
+  SpecularAlbedo();
+  std::array<Terms, kMuCount * kRoughnessCount> table_{};  // [j * kMuCount + i]
+  std::array<Terms, kRoughnessCount> average_{};
+};
+
+}  // namespace flypath::render

@@ -1,0 +1,22 @@
+if(FLYPATH_BUILD_TESTS)
+  flypath_add_test(render_test
+    SOURCES
+      material_bsdf_test.cpp
+      pinhole_camera_test.cpp
+      render_analytic_test.cpp
+      render_determinism_test.cpp
+      render_lighting_test.cpp
+      render_scene_test.cpp
+      sampler_test.cpp
+      sampling_warps_test.cpp
+    LIBS flypath_render)
+endif()
+if(FLYPATH_BUILD_BENCHMARKS)
+  # Embree and TBB directly too: the benchmark times the probe's raw frame kernel beside the
+  # renderer.
+  find_package(embree 3 REQUIRED)
+  find_package(TBB REQUIRED)
+  flypath_add_benchmark(render_benchmark
+    SOURCES render_benchmark.cpp
+    LIBS flypath_render embree TBB::tbb)
+endif()
