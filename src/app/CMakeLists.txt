@@ -2,13 +2,16 @@
 add_library(flypath_app
   diagnostics_output.cpp
   path_commands.cpp
+  render_command.cpp
   scene_commands.cpp
   sample_table.cpp)
 target_include_directories(flypath_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_app
-  PUBLIC flypath_parse flypath_path flypath_core CLI11::CLI11
+  PUBLIC flypath_parse flypath_path flypath_render flypath_image flypath_sequence flypath_core
+    CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json flypath_warnings)
 
 add_executable(flypath main.cpp)
 target_compile_definitions(flypath PRIVATE FLYPATH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(flypath_app PRIVATE FLYPATH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(flypath PRIVATE flypath_app flypath_warnings)

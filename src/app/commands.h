@@ -10,5 +10,6 @@ namespace flypath::app {
 void registerSampleCommand(CLI::App& app);
 void registerCheckCommand(CLI::App& app);
 void registerTessellateCommand(CLI::App& app);
+void registerRenderCommand(CLI::App& app);
 
 }  // namespace flypath::app

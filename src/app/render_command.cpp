@@ -1,0 +1,235 @@
+// `flypath render SCENE PATH -o out/frame_####.exr`: the main job. Every frame of the path
+// (or the --frames / --shard selection) rendered through the scene and written through the
+// background image writer while the next frame renders.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "app/commands.h"
+#include "app/diagnostics_output.h"
+#include "image/async_image_writer.h"
+#include "image/image_format.h"
+#include "image/image_reader.h"
+#include "parse/path_loader.h"
+#include "parse/scene_loader.h"
+#include "path/frame_sampler.h"
+#include "render/renderer.h"
+#include "sequence/frame_list.h"
+#include "sequence/frame_pattern.h"
+#include "sequence/shard.h"
+
+#ifndef FLYPATH_VERSION
+#define FLYPATH_VERSION "unknown"
+#endif
+
+namespace flypath::app {
+
+namespace {
+
+struct RenderCommandOptions {
+  std::string sceneFile;
+  std::string pathFile;
+  std::string output;
+  std::string frames;
+  std::string shard;
+  std::string size;
+  std::optional<int> spp;
+  std::optional<int> bounces;
+  int threads = 0;
+  bool resume = false;
+  bool overwrite = false;
+  bool preview = false;
+  bool quiet = false;
+  bool noAlpha = false;
+  std::string exrCompression = "zip";
+};
+
+// "1280x720" -> (1280, 720).
+std::pair<int, int> parseSize(const std::string& text) {
+  int width = 0, height = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 ||
+      (x != 'x' && x != 'X') || width < 1 || height < 1 || width > parse::kMaxImageSide ||
+      height > parse::kMaxImageSide)
+    throw Error(SourceLoc{"--size", 0, 0},
+                "'" + text + "' is not a size; give WIDTHxHEIGHT, e.g. 1280x720, each from 1 to " +
+                    std::to_string(parse::kMaxImageSide));
+  return {width, height};
+}
+
+std::string formatDuration(double seconds) {
+  const int total = static_cast<int>(seconds + 0.5);
+  if (total >= 3600)
+    return fmt::format("{}h{:02}m{:02}s", total / 3600, total / 60 % 60, total % 60);
+  if (total >= 60) return fmt::format("{}m{:02}s", total / 60, total % 60);
+  return fmt::format("{:.1f}s", seconds);
+}
+
+void runRender(const RenderCommandOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  // Everything that can be checked before any work is checked first.
+  const sequence::FramePattern pattern(options.output, SourceLoc{"--output", 0, 0});
+  image::imageFormatFromPath(options.output);
+  if (options.resume && options.overwrite)
+    throw Error(SourceLoc{"--resume", 0, 0}, "--resume and --overwrite exclude each other");
+  image::ImageWriteOptions writeOptions;
+  writeOptions.alpha = !options.noAlpha;
+  writeOptions.exrCompression = options.exrCompression;
+  image::validateWriteOptions(writeOptions, SourceLoc{"--exr-compression", 0, 0});
+
+  const path::CameraPath cameraPath = parse::loadCameraPath(options.pathFile);
+  const path::SampledPath sampled = path::samplePath(cameraPath);
+  std::vector<int> frames =
+      options.frames.empty() ? sequence::allFrames(sampled.summary.frameCount)
+                             : sequence::parseFrameList(options.frames, sampled.summary.frameCount);
+  // The shard is chosen before anything on disk is looked at, so that the split never depends
+  // on which frames exist already.
+  if (!options.shard.empty())
+    frames = sequence::selectShard(frames, sequence::parseShard(options.shard));
+
+  render::RenderOptions renderOptions;
+  renderOptions.samplesPerPixel = options.spp;
+  renderOptions.maxBounces = options.bounces;
+  renderOptions.threads = options.threads;
+  const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
+  int width = description.render.width;
+  int height = description.render.height;
+  if (!options.size.empty()) std::tie(width, height) = parseSize(options.size);
+  if (options.preview) {
+    // A fast look: a quarter of the size, one sample, direct light and one bounce.
+    width = std::max(1, width / 4);
+    height = std::max(1, height / 4);
+    if (!options.spp) renderOptions.samplesPerPixel = 1;
+    if (!options.bounces) renderOptions.maxBounces = 1;
+  }
+  renderOptions.width = width;
+  renderOptions.height = height;
+
+  // Frames whose file exists: skipped when complete (--resume), replaced (--overwrite), or an
+  // error before any work, so nothing is lost by accident.
+  std::vector<int> todo;
+  int skipped = 0;
+  for (int frame : frames) {
+    const std::string file = pattern.fileName(frame);
+    if (!std::filesystem::exists(file) || options.overwrite) {
+      todo.push_back(frame);
+    } else if (options.resume) {
+      if (image::isCompleteImage(file, width, height))
+        ++skipped;
+      else
+        todo.push_back(frame);
+    } else {
+      throw Error(SourceLoc{file, 0, 0},
+                  "the frame file exists already; use --resume to keep complete frames and "
+                  "render the rest, or --overwrite to render them all again");
+    }
+  }
+
+  if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
+  const scene::Scene scene = scene::buildScene(description);
+  render::Renderer renderer(scene, renderOptions);
+  const render::ResolvedSettings& settings = renderer.settings();
+  if (!options.quiet) {
+    const render::RenderStats stats = renderer.stats();
+    std::fprintf(stderr,
+                 "scene: %zu triangles, %zu spheres, built in %.2f s; rendering %zu frames "
+                 "(%d skipped) at %dx%d, %d spp, %d bounces, %d threads\n",
+                 stats.triangles, stats.spheres, stats.sceneBuildSeconds, todo.size(), skipped,
+                 settings.width, settings.height, settings.samplesPerPixel, settings.maxBounces,
+                 settings.threads);
+  }
+
+  image::AsyncImageWriter writer;
+  const auto renderStart = Clock::now();
+  std::uint64_t rays = 0;
+  for (size_t k = 0; k < todo.size(); ++k) {
+    const path::CameraFrame& camera = sampled.frames[static_cast<size_t>(todo[k])];
+    render::Film film = renderer.renderFrame(camera, cameraPath.camera.fovYDegrees, camera.frame);
+    rays += renderer.stats().rays.total();
+    image::ImageWriteJob job;
+    job.path = pattern.fileName(camera.frame);
+    job.film.width = film.width;
+    job.film.height = film.height;
+    job.film.pixels = std::move(film.rgba);
+    job.options = writeOptions;
+    job.metadata.worldFromCamera = path::worldFromCamera(camera);
+    job.metadata.fovYDegrees = cameraPath.camera.fovYDegrees;
+    job.metadata.frame = camera.frame;
+    job.metadata.timeSeconds = camera.timeSeconds;
+    job.metadata.samplesPerPixel = settings.samplesPerPixel;
+    job.metadata.seed = settings.seed;
+    job.metadata.version = FLYPATH_VERSION;
+    writer.submit(std::move(job));
+    if (!options.quiet) {
+      const double elapsed = std::chrono::duration<double>(Clock::now() - renderStart).count();
+      const double eta = elapsed / double(k + 1) * double(todo.size() - k - 1);
+      std::fprintf(stderr, "frame %d: %zu of %zu (%.0f%%), %.1f Mrays/s, elapsed %s, ETA %s\n",
+                   camera.frame, k + 1, todo.size(), 100.0 * double(k + 1) / double(todo.size()),
+                   rays / elapsed * 1e-6, formatDuration(elapsed).c_str(),
+                   formatDuration(eta).c_str());
+    }
+  }
+  writer.finish();
+  const double renderSeconds = std::chrono::duration<double>(Clock::now() - renderStart).count();
+  const double totalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (!options.quiet)
+    std::fprintf(stderr,
+                 "rendered %zu frames (%d skipped) in %s: %.0f ms per frame, %.1f Mrays/s; "
+                 "%s in all; frames in %s\n",
+                 todo.size(), skipped, formatDuration(renderSeconds).c_str(),
+                 todo.empty() ? 0.0 : 1000.0 * renderSeconds / double(todo.size()),
+                 renderSeconds > 0 ? rays / renderSeconds * 1e-6 : 0.0,
+                 formatDuration(totalSeconds).c_str(),
+                 std::filesystem::path(options.output).parent_path().string().c_str());
+}
+
+}  // namespace
+
+void registerRenderCommand(CLI::App& app) {
+  auto options = std::make_shared<RenderCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "render",
+      "Render the frames of a camera path through a scene with Embree and write them through\n"
+      "OpenImageIO; the format follows the extension (.exr linear half float with the camera in\n"
+      "the header; .png, .jpg, .tif tone-mapped sRGB). Frame numbers are those of\n"
+      "'flypath sample'.");
+  command->add_option("scene", options->sceneFile, "Scene file (scenes/*.yaml)")->required();
+  command->add_option("path", options->pathFile, "Camera path file (paths/*.yaml)")->required();
+  command
+      ->add_option("-o,--output", options->output,
+                   "Frame file pattern: a run of # (zero-padded frame number) or %04d, e.g. "
+                   "out/frame_####.exr")
+      ->required();
+  command->add_option("--frames", options->frames,
+                      "Frames to render: numbers, ranges and steps, e.g. 0-240, 0-240x4, "
+                      "5,10,20-30; default: all");
+  command->add_option("--shard", options->shard,
+                      "K/N: render the K-th of N interleaved parts of the frames (frame i of the "
+                      "list goes to part i mod N + 1), so N machines split a sequence");
+  command->add_flag("--resume", options->resume, "Skip frames whose file is complete and readable");
+  command->add_flag("--overwrite", options->overwrite, "Render and replace existing frame files");
+  command->add_option("--size", options->size, "Image size WIDTHxHEIGHT (default: the scene's)");
+  command->add_option("--spp", options->spp, "Samples per pixel (default: the scene's)")
+      ->check(CLI::Range(1, parse::kMaxSamplesPerPixel));
+  command
+      ->add_option("--bounces", options->bounces,
+                   "Maximum bounces (default: the scene's; 0 = direct light only)")
+      ->check(CLI::Range(0, parse::kMaxBounces));
+  command->add_option("--threads", options->threads, "Worker threads (default 0: all cores)")
+      ->check(CLI::Range(0, 1024));
+  command->add_flag("--preview", options->preview,
+                    "Fast low-quality pass: a quarter of the size, 1 spp, 1 bounce");
+  command->add_flag("--no-alpha", options->noAlpha, "Write no alpha channel");
+  command->add_option("--exr-compression", options->exrCompression,
+                      "EXR compression: zip (default), piz, dwaa:45, none, ...");
+  command->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
+  command->callback([options] { runRender(*options); });
+}
+
+}  // namespace flypath::app

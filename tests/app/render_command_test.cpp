@@ -1,0 +1,114 @@
+// End-to-end tests of `flypath render` on a tiny scene: file names follow the frame numbers,
+// frames are byte-identical whatever the thread count or shard split, existing frames are
+// protected, and --resume completes a sequence exactly as an uninterrupted run would.
+
+#include <gtest/gtest.h>
+
+#include "cli_test_support.h"
+
+namespace {
+
+using namespace flypath::testing;
+
+const char* const kScene =
+    R"(render: {width: 48, height: 27, spp: 2, max_bounces: 2, background: [0.5, 0.6, 0.8]}
+materials:
+  clay: {color: [0.8, 0.5, 0.3], roughness: 0.6}
+lights:
+  - {type: sun, direction: [-1, -0.5, -2], intensity: 3}
+objects:
+  - {type: sphere, center: [0, 0, 1], radius: 1, material: clay}
+  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], size: 40}
+)";
+
+const char* const kPath = R"(fps: 10
+frames: 6
+curve:
+  type: bezier
+  points: [[-8, -6, 2], [-2, -8, 2], [4, -6, 2.5]]
+camera: {look: {at: [0, 0, 1]}}
+)";
+
+class RenderCommand : public FlypathCli {
+ protected:
+  void SetUp() override {
+    FlypathCli::SetUp();
+    writeFile(root_ / "scene.yaml", kScene);
+    writeFile(root_ / "path.yaml", kPath);
+  }
+  RunResult render(const fs::path& folder, std::vector<std::string> extra) const {
+    fs::create_directories(folder);
+    std::vector<std::string> args = {
+        "render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(),
+        "-o",     (folder / "f_###.png").string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+  }
+  std::map<std::string, std::string> contents(const fs::path& folder) const {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : fs::directory_iterator(folder))
+      files[entry.path().filename().string()] = readFile(entry.path());
+    return files;
+  }
+};
+
+TEST_F(RenderCommand, WritesOneFilePerFrameNamedByItsFrameNumber) {
+  const RunResult r = render(work_, {"--frames", "1-5x2"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  const auto files = contents(work_);
+  ASSERT_EQ(files.size(), 3u);
+  for (const std::string name : {"f_001.png", "f_003.png", "f_005.png"}) {
+    ASSERT_TRUE(files.count(name)) << name;
+    EXPECT_EQ(files.at(name).substr(1, 3), "PNG") << name;
+  }
+}
+
+TEST_F(RenderCommand, ThreadCountDoesNotChangeAByte) {
+  ASSERT_EQ(render(work_ / "one", {"--threads", "1"}).status, 0);
+  ASSERT_EQ(render(work_ / "two", {"--threads", "2"}).status, 0);
+  EXPECT_EQ(contents(work_ / "one"), contents(work_ / "two"));
+  EXPECT_EQ(contents(work_ / "one").size(), 6u);
+}
+
+TEST_F(RenderCommand, ShardsTogetherEqualOneRun) {
+  ASSERT_EQ(render(work_ / "all", {}).status, 0);
+  for (const std::string shard : {"1/3", "2/3", "3/3"})
+    ASSERT_EQ(render(work_ / "shards", {"--shard", shard}).status, 0) << shard;
+  EXPECT_EQ(contents(work_ / "all"), contents(work_ / "shards"));
+}
+
+TEST_F(RenderCommand, ExistingFramesAreAnErrorWithoutResumeOrOverwrite) {
+  fs::create_directories(work_);
+  writeFile(work_ / "f_002.png", "mine");
+  const RunResult r = render(work_, {});
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("f_002.png: error: the frame file exists already"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(readFile(work_ / "f_002.png"), "mine");
+  EXPECT_EQ(contents(work_).size(), 1u);
+}
+
+TEST_F(RenderCommand, ResumeRendersTheMissingAndBrokenFramesOnly) {
+  ASSERT_EQ(render(work_ / "all", {}).status, 0);
+  // An interrupted run: frames 0-2 complete, frame 3 cut short, 4-5 missing.
+  fs::create_directories(work_ / "resumed");
+  for (const std::string name : {"f_000.png", "f_001.png", "f_002.png"})
+    fs::copy_file(work_ / "all" / name, work_ / "resumed" / name);
+  const std::string whole = readFile(work_ / "all" / "f_003.png");
+  writeFile(work_ / "resumed" / "f_003.png", whole.substr(0, whole.size() / 2));
+  const RunResult r = render(work_ / "resumed", {"--resume"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  EXPECT_EQ(contents(work_ / "all"), contents(work_ / "resumed"));
+}
+
+TEST_F(RenderCommand, BadOptionsExitWith2BeforeAnyWork) {
+  EXPECT_EQ(render(work_, {"--frames", "0-99"}).status, 2);
+  EXPECT_EQ(render(work_, {"--shard", "4/3"}).status, 2);
+  EXPECT_EQ(render(work_, {"--size", "12by5"}).status, 2);
+  const RunResult r = run({"render", (root_ / "scene.yaml").string(),
+                           (root_ / "path.yaml").string(), "-o", (work_ / "f.png").string()});
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_TRUE(contents(work_).empty());
+}
+
+}  // namespace
