@@ -32,7 +32,7 @@ objects:
       - [-1.00, -0.95, -0.82, -0.63, -0.40, -0.17, 0.03, 0.16, 0.20]
     tessellation: {tolerance: 0.01}
     material: grass
-  - {type: plane, name: sea, point: [0, 0, -0.05], normal: [0, 0, 1], size: 200, material: sea}
+  - {type: plane, name: sea, point: [0, 0, -0.45], normal: [0, 0, 1], size: 200, material: sea}
   - type: nurbs_torus
     name: ring
     center: [0, 0, 0]
@@ -45,5 +45,5 @@ objects:
   - {type: nurbs_sphere, name: ball, center: [-1, 3.5, 1.6], radius: 1.4, material: clay,
      tessellation: {tolerance: 0.002}}
   - {type: mesh, name: vase, file: meshes/vase.obj, material: glaze,
-     transform: {translate: [1.5, -7.2, 0.2], scale: 1.1}}
+     transform: {translate: [2.5, -5.2, -0.3], scale: 0.8}}
   - {type: sphere, name: lamp, center: [-4.5, -5, 3.2], radius: 0.5, material: lamp}
