@@ -99,6 +99,10 @@ void setMetadata(OIIO::ImageSpec& spec, const FloatImage& film, const FrameMetad
   spec.attribute("flypath:seed", std::to_string(metadata.seed));
   spec.attribute("flypath:version", metadata.version);
   spec.attribute("Software", "flypath " + metadata.version);
+  // OpenEXR stamps a capture date (capDate) on every file unless one is given, which would
+  // make two renders of the same frame differ. A frame depends on its inputs only, so it
+  // carries the epoch instead: frames are byte-identical wherever and whenever rendered.
+  spec.attribute("DateTime", "1970:01:01 00:00:00");
 }
 
 bool isValidExrCompression(const std::string& text) {

@@ -2,6 +2,9 @@
 // frames are byte-identical whatever the thread count or shard split, existing frames are
 // protected, and --resume completes a sequence exactly as an uninterrupted run would.
 
+#include <chrono>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
@@ -36,11 +39,12 @@ class RenderCommand : public FlypathCli {
     writeFile(root_ / "scene.yaml", kScene);
     writeFile(root_ / "path.yaml", kPath);
   }
-  RunResult render(const fs::path& folder, std::vector<std::string> extra) const {
+  RunResult render(const fs::path& folder, std::vector<std::string> extra,
+                   const std::string& pattern = "f_###.png") const {
     fs::create_directories(folder);
     std::vector<std::string> args = {
         "render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(),
-        "-o",     (folder / "f_###.png").string(), "-q"};
+        "-o",     (folder / pattern).string(),     "-q"};
     args.insert(args.end(), extra.begin(), extra.end());
     return run(args);
   }
@@ -68,6 +72,17 @@ TEST_F(RenderCommand, ThreadCountDoesNotChangeAByte) {
   ASSERT_EQ(render(work_ / "two", {"--threads", "2"}).status, 0);
   EXPECT_EQ(contents(work_ / "one"), contents(work_ / "two"));
   EXPECT_EQ(contents(work_ / "one").size(), 6u);
+}
+
+// EXR headers hold no wall-clock time: the same frame rendered later, with other threads,
+// is the same file.
+TEST_F(RenderCommand, ExrFramesAreByteIdenticalAcrossRunsAndThreadCounts) {
+  ASSERT_EQ(render(work_ / "one", {"--threads", "1", "--frames", "2-3"}, "f_###.exr").status, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a later second on the clock
+  ASSERT_EQ(render(work_ / "two", {"--threads", "2", "--frames", "2-3"}, "f_###.exr").status, 0);
+  const auto one = contents(work_ / "one");
+  EXPECT_EQ(one.size(), 2u);
+  EXPECT_EQ(one, contents(work_ / "two"));
 }
 
 TEST_F(RenderCommand, ShardsTogetherEqualOneRun) {
