@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -70,6 +71,29 @@ std::string formatDuration(double seconds) {
   return fmt::format("{:.1f}s", seconds);
 }
 
+// A render killed outright (SIGKILL, power loss) leaves the temporary file of the frame it
+// was writing (core/atomic_file.h names it ".<frame file>.tmp-<pid>-<n>"); remove those of the
+// frames about to be rendered, so the folder holds only complete frames.
+void removeStaleTemporaryFiles(const sequence::FramePattern& pattern,
+                               const std::vector<int>& frames) {
+  std::set<std::string> prefixes;
+  std::filesystem::path folder;
+  for (int frame : frames) {
+    const std::filesystem::path file(pattern.fileName(frame));
+    folder = file.parent_path();
+    prefixes.insert("." + file.filename().string() + ".tmp-");
+  }
+  if (prefixes.empty()) return;
+  std::error_code ec;
+  const std::filesystem::path dir = folder.empty() ? std::filesystem::path(".") : folder;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const size_t tmp = name.find(".tmp-");
+    if (name.empty() || name[0] != '.' || tmp == std::string::npos) continue;
+    if (prefixes.count(name.substr(0, tmp + 5))) std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 void runRender(const RenderCommandOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -131,6 +155,7 @@ void runRender(const RenderCommandOptions& options) {
     }
   }
 
+  removeStaleTemporaryFiles(pattern, todo);
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
   const scene::Scene scene = scene::buildScene(description);
   render::Renderer renderer(scene, renderOptions);

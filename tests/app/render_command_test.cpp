@@ -116,6 +116,43 @@ TEST_F(RenderCommand, ResumeRendersTheMissingAndBrokenFramesOnly) {
   EXPECT_EQ(contents(work_ / "all"), contents(work_ / "resumed"));
 }
 
+// Killed outright mid-sequence, a render leaves only complete frames under frame names; a
+// --resume run then finishes the sequence exactly as an uninterrupted run would, and removes
+// the killed run's temporary file.
+TEST_F(RenderCommand, KilledRenderLeavesOnlyCompleteFramesAndResumeFinishesIt) {
+  const std::vector<std::string> slow = {"--size", "256x144", "--spp", "24"};
+  ASSERT_EQ(render(work_ / "all", slow).status, 0);
+  const auto reference = contents(work_ / "all");
+  ASSERT_EQ(reference.size(), 6u);
+
+  const fs::path killed = work_ / "killed";
+  fs::create_directories(killed);
+  std::string command = shellQuote(FLYPATH_BINARY) + " render " +
+                        shellQuote((root_ / "scene.yaml").string()) + " " +
+                        shellQuote((root_ / "path.yaml").string()) + " -o " +
+                        shellQuote((killed / "f_###.png").string()) + " -q";
+  for (const std::string& arg : slow) command += " " + arg;
+  // Kill it at about a third of the way, whatever it is doing.
+  const std::string script = command + " & pid=$!; sleep 0.6; kill -9 $pid; wait $pid; true";
+  ASSERT_EQ(std::system(("sh -c " + shellQuote(script)).c_str()), 0);
+  size_t complete = 0;
+  for (const auto& [name, bytes] : contents(killed)) {
+    if (name[0] == '.') continue;  // the temporary file of the frame being written
+    ASSERT_TRUE(reference.count(name)) << name;
+    EXPECT_EQ(bytes, reference.at(name)) << name << " is not the complete frame";
+    ++complete;
+  }
+  EXPECT_LT(complete, 6u) << "the render finished before it was killed; make it slower";
+
+  const RunResult r = render(killed, [&] {
+    std::vector<std::string> args = slow;
+    args.push_back("--resume");
+    return args;
+  }());
+  ASSERT_EQ(r.status, 0) << describe(r);
+  EXPECT_EQ(contents(killed), reference);
+}
+
 TEST_F(RenderCommand, BadOptionsExitWith2BeforeAnyWork) {
   EXPECT_EQ(render(work_, {"--frames", "0-99"}).status, 2);
   EXPECT_EQ(render(work_, {"--shard", "4/3"}).status, 2);
