@@ -18,6 +18,13 @@ namespace {
 
 using spline::numberText;
 
+// Stores the value that was read, if any; false when the reader recorded a problem instead.
+template <class T, class U>
+bool assignIfRead(T& into, const std::optional<U>& value) {
+  if (value) into = *value;
+  return value.has_value();
+}
+
 constexpr std::string_view kSceneKeys[] = {"description", "render", "materials", "lights",
                                            "objects"};
 constexpr std::string_view kRenderKeys[] = {"width",      "height", "spp",       "max_bounces",
@@ -190,37 +197,26 @@ std::optional<scene::Light> parseLight(YamlDocument& doc, const YAML::Node& node
     MapReader reader(doc, node, what, kSunKeys);
     light.type = scene::LightType::Sun;
     if (auto direction = reader.require("direction")) {
-      if (auto d = readDirection(doc, *direction, what + ".direction"))
-        light.direction = *d;
-      else
-        ok = false;
+      ok &= assignIfRead(light.direction, readDirection(doc, *direction, what + ".direction"));
     } else {
       ok = false;
     }
     if (reader.has("angle")) {
-      if (auto angle = readNumberIn(doc, reader.get("angle"), what + ".angle", 0, 90, false,
-                                    "the sun's angular diameter is from 0 to 90 degrees"))
-        light.angleDegrees = *angle;
-      else
-        ok = false;
+      ok &= assignIfRead(light.angleDegrees,
+                         readNumberIn(doc, reader.get("angle"), what + ".angle", 0, 90, false,
+                                      "the sun's angular diameter is from 0 to 90 degrees"));
     }
   } else {
     MapReader reader(doc, node, what, kPointKeys);
     light.type = scene::LightType::Point;
     if (auto position = reader.require("position")) {
-      if (auto p = readVec3(doc, *position, what + ".position"))
-        light.position = *p;
-      else
-        ok = false;
+      ok &= assignIfRead(light.position, readVec3(doc, *position, what + ".position"));
     } else {
       ok = false;
     }
   }
   if (node["color"].IsDefined()) {
-    if (auto color = readColor(doc, node["color"], what + ".color"))
-      light.color = *color;
-    else
-      ok = false;
+    ok &= assignIfRead(light.color, readColor(doc, node["color"], what + ".color"));
   }
   if (node["intensity"].IsDefined()) {
     if (auto intensity =
@@ -241,16 +237,12 @@ std::optional<scene::Transform> parseTransform(YamlDocument& doc, const YAML::No
   scene::Transform transform;
   bool ok = true;
   if (reader.has("translate")) {
-    if (auto v = readVec3(doc, reader.get("translate"), what + ".translate"))
-      transform.translate = *v;
-    else
-      ok = false;
+    ok &= assignIfRead(transform.translate,
+                       readVec3(doc, reader.get("translate"), what + ".translate"));
   }
   if (reader.has("rotate")) {
-    if (auto v = readVec3(doc, reader.get("rotate"), what + ".rotate"))
-      transform.rotateDegrees = *v;
-    else
-      ok = false;
+    ok &= assignIfRead(transform.rotateDegrees,
+                       readVec3(doc, reader.get("rotate"), what + ".rotate"));
   }
   if (reader.has("scale")) {
     const YAML::Node scaleNode = reader.get("scale");
@@ -386,10 +378,8 @@ std::optional<spline::NurbsSurface> parsePatch(YamlDocument& doc, const MapReade
   if (orderNode.IsDefined()) {
     if (orderNode.IsSequence() && orderNode.size() == 2) {
       for (int i = 0; i < 2; ++i) {
-        if (auto v = readInteger(doc, orderNode[i], what + ".order[" + std::to_string(i) + "]"))
-          orders[i] = *v;
-        else
-          ok = false;
+        ok &= assignIfRead(
+            orders[i], readInteger(doc, orderNode[i], what + ".order[" + std::to_string(i) + "]"));
       }
     } else if (orderNode.IsScalar()) {
       if (auto v = readInteger(doc, orderNode, what + ".order"))
@@ -658,10 +648,7 @@ std::optional<scene::ObjectDescription> parseObject(YamlDocument& doc, const YAM
   object.name = what;
   bool ok = true;
   if (reader.has("name")) {
-    if (auto name = readString(doc, reader.get("name"), what + ".name"))
-      object.name = *name;
-    else
-      ok = false;
+    ok &= assignIfRead(object.name, readString(doc, reader.get("name"), what + ".name"));
   }
   if (reader.has("material")) {
     const YAML::Node materialNode = reader.get("material");
@@ -686,10 +673,8 @@ std::optional<scene::ObjectDescription> parseObject(YamlDocument& doc, const YAM
     }
   }
   if (reader.has("transform")) {
-    if (auto transform = parseTransform(doc, reader.get("transform"), what + ".transform"))
-      object.transform = *transform;
-    else
-      ok = false;
+    ok &= assignIfRead(object.transform,
+                       parseTransform(doc, reader.get("transform"), what + ".transform"));
   }
 
   const bool isNurbs = *type == "nurbs_patch" || *type == "nurbs_model" ||
@@ -765,10 +750,7 @@ std::optional<scene::ObjectDescription> parseObject(YamlDocument& doc, const YAM
     object.kind = scene::ObjectKind::Sphere;
     scene::SphereShape shape;
     if (auto center = reader.require("center")) {
-      if (auto c = readVec3(doc, *center, what + ".center"))
-        shape.center = *c;
-      else
-        ok = false;
+      ok &= assignIfRead(shape.center, readVec3(doc, *center, what + ".center"));
     } else {
       ok = false;
     }
@@ -800,24 +782,15 @@ std::optional<scene::ObjectDescription> parseObject(YamlDocument& doc, const YAM
     object.kind = scene::ObjectKind::Plane;
     scene::PlaneShape shape;
     if (reader.has("point")) {
-      if (auto p = readVec3(doc, reader.get("point"), what + ".point"))
-        shape.point = *p;
-      else
-        ok = false;
+      ok &= assignIfRead(shape.point, readVec3(doc, reader.get("point"), what + ".point"));
     }
     if (reader.has("normal")) {
-      if (auto n = readDirection(doc, reader.get("normal"), what + ".normal"))
-        shape.normal = *n;
-      else
-        ok = false;
+      ok &= assignIfRead(shape.normal, readDirection(doc, reader.get("normal"), what + ".normal"));
     }
     if (reader.has("size")) {
-      if (auto size = readNumberIn(doc, reader.get("size"), what + ".size", 0,
-                                   std::numeric_limits<double>::max(), true,
-                                   "the size (edge length) must be greater than 0"))
-        shape.size = *size;
-      else
-        ok = false;
+      ok &= assignIfRead(shape.size, readNumberIn(doc, reader.get("size"), what + ".size", 0,
+                                                  std::numeric_limits<double>::max(), true,
+                                                  "the size (edge length) must be greater than 0"));
     }
     object.shape = shape;
   }
