@@ -22,7 +22,7 @@ class SpecularAlbedo {
     float b = 0.0f;
   };
 
-  // The tables, computed on first use (about 30 ms; thread-safe), by stratified sampling of
+  // The tables, computed on first use (about 45 ms here; thread-safe), by stratified sampling of
   // visible normals: 1024 samples per node, the same in every process.
   static const SpecularAlbedo& instance();
 

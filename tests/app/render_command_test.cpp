@@ -153,6 +153,21 @@ TEST_F(RenderCommand, KilledRenderLeavesOnlyCompleteFramesAndResumeFinishesIt) {
   EXPECT_EQ(contents(killed), reference);
 }
 
+TEST_F(RenderCommand, UnknownExtensionAndUnwritableFolderAreClearErrors) {
+  const RunResult unknown = render(work_, {}, "f_###.bmpx");
+  EXPECT_EQ(unknown.status, 2) << describe(unknown);
+  EXPECT_NE(unknown.err.find("unknown image extension '.bmpx'; use .exr, .png, .jpg or .tif"),
+            std::string::npos)
+      << unknown.err;
+  // A folder that does not exist: the first frame cannot be written; exit 1, nothing left.
+  const RunResult missing =
+      run({"render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(), "-o",
+           (work_ / "no" / "f_###.png").string(), "-q"});
+  EXPECT_EQ(missing.status, 1) << describe(missing);
+  EXPECT_NE(missing.err.find("cannot write the file"), std::string::npos) << missing.err;
+  EXPECT_TRUE(contents(work_).empty());
+}
+
 TEST_F(RenderCommand, BadOptionsExitWith2BeforeAnyWork) {
   EXPECT_EQ(render(work_, {"--frames", "0-99"}).status, 2);
   EXPECT_EQ(render(work_, {"--shard", "4/3"}).status, 2);
