@@ -1,13 +1,17 @@
 # The command-line program. Commands are a library so tests can drive them in-process.
 add_library(flypath_app
+  command_support.cpp
   diagnostics_output.cpp
   path_commands.cpp
+  plot_command.cpp
+  preview_command.cpp
   render_command.cpp
   scene_commands.cpp
   sample_table.cpp)
 target_include_directories(flypath_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_app
-  PUBLIC flypath_parse flypath_path flypath_render flypath_image flypath_sequence flypath_core
+  PUBLIC flypath_parse flypath_path flypath_render flypath_image flypath_plot flypath_sequence
+    flypath_core
     CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json flypath_warnings)
 

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   flypath::app::registerCheckCommand(app);
   flypath::app::registerTessellateCommand(app);
   flypath::app::registerRenderCommand(app);
+  flypath::app::registerPlotCommand(app);
+  flypath::app::registerPreviewCommand(app);
   // A first word that is neither an option nor a command is a mistyped command.
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/command_support.h"
 #include "app/commands.h"
 #include "app/diagnostics_output.h"
 #include "app/sample_table.h"
@@ -14,21 +15,6 @@
 namespace flypath::app {
 
 namespace {
-
-// Warnings about frames where a fallback fired, at the curve's location in the file.
-void warnAboutFallbacks(const path::SampledPath& sampled, const path::CameraPath& path) {
-  const path::PathSummary& s = sampled.summary;
-  if (!s.velocityFallbackFrames.empty())
-    printWarning(path.source.curve, "the velocity vanishes at frame(s) " +
-                                        frameList(s.velocityFallbackFrames) +
-                                        "; the gaze there is the limit direction of the motion");
-  if (!s.gazeJumpFrames.empty())
-    printWarning(path.camera.lookAt ? path.source.lookAt : path.source.curve,
-                 "the gaze turns more than " + std::to_string(int(path::kGazeJumpDegrees)) +
-                     " degrees from the previous frame at frame(s) " + frameList(s.gazeJumpFrames) +
-                     (path.camera.lookAt ? " (the camera passes close to its look-at point)"
-                                         : " (a cusp or a sharp turn in the curve)"));
-}
 
 struct SampleOptions {
   std::string pathFile;

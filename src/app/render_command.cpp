@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "app/command_support.h"
 #include "app/commands.h"
 #include "app/diagnostics_output.h"
 #include "image/async_image_writer.h"
@@ -49,27 +50,6 @@ struct RenderCommandOptions {
   bool noAlpha = false;
   std::string exrCompression = "zip";
 };
-
-// "1280x720" -> (1280, 720).
-std::pair<int, int> parseSize(const std::string& text) {
-  int width = 0, height = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 ||
-      (x != 'x' && x != 'X') || width < 1 || height < 1 || width > parse::kMaxImageSide ||
-      height > parse::kMaxImageSide)
-    throw Error(SourceLoc{"--size", 0, 0},
-                "'" + text + "' is not a size; give WIDTHxHEIGHT, e.g. 1280x720, each from 1 to " +
-                    std::to_string(parse::kMaxImageSide));
-  return {width, height};
-}
-
-std::string formatDuration(double seconds) {
-  const int total = static_cast<int>(seconds + 0.5);
-  if (total >= 3600)
-    return fmt::format("{}h{:02}m{:02}s", total / 3600, total / 60 % 60, total % 60);
-  if (total >= 60) return fmt::format("{}m{:02}s", total / 60, total % 60);
-  return fmt::format("{:.1f}s", seconds);
-}
 
 // A render killed outright (SIGKILL, power loss) leaves the temporary file of the frame it
 // was writing (core/atomic_file.h names it ".<frame file>.tmp-<pid>-<n>"); remove those of the
@@ -124,7 +104,8 @@ void runRender(const RenderCommandOptions& options) {
   const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
   int width = description.render.width;
   int height = description.render.height;
-  if (!options.size.empty()) std::tie(width, height) = parseSize(options.size);
+  if (!options.size.empty())
+    std::tie(width, height) = parseImageSize(options.size, "--size", parse::kMaxImageSide);
   if (options.preview) {
     // A fast look: a quarter of the size, one sample, direct light and one bounce.
     width = std::max(1, width / 4);

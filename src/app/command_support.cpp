@@ -1,0 +1,47 @@
+#include "app/command_support.h"
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "app/diagnostics_output.h"
+#include "app/sample_table.h"
+#include "core/error.h"
+
+namespace flypath::app {
+
+std::pair<int, int> parseImageSize(const std::string& text, const std::string& option,
+                                   int maxSide) {
+  int width = 0, height = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 ||
+      (x != 'x' && x != 'X') || width < 1 || height < 1 || width > maxSide || height > maxSide)
+    throw Error(SourceLoc{option, 0, 0},
+                "'" + text + "' is not a size; give WIDTHxHEIGHT, e.g. 1280x720, each from 1 to " +
+                    std::to_string(maxSide));
+  return {width, height};
+}
+
+std::string formatDuration(double seconds) {
+  const int total = static_cast<int>(seconds + 0.5);
+  if (total >= 3600)
+    return fmt::format("{}h{:02}m{:02}s", total / 3600, total / 60 % 60, total % 60);
+  if (total >= 60) return fmt::format("{}m{:02}s", total / 60, total % 60);
+  return fmt::format("{:.1f}s", seconds);
+}
+
+void warnAboutFallbacks(const path::SampledPath& sampled, const path::CameraPath& path) {
+  const path::PathSummary& s = sampled.summary;
+  if (!s.velocityFallbackFrames.empty())
+    printWarning(path.source.curve, "the velocity vanishes at frame(s) " +
+                                        frameList(s.velocityFallbackFrames) +
+                                        "; the gaze there is the limit direction of the motion");
+  if (!s.gazeJumpFrames.empty())
+    printWarning(path.camera.lookAt ? path.source.lookAt : path.source.curve,
+                 "the gaze turns more than " + std::to_string(int(path::kGazeJumpDegrees)) +
+                     " degrees from the previous frame at frame(s) " + frameList(s.gazeJumpFrames) +
+                     (path.camera.lookAt ? " (the camera passes close to its look-at point)"
+                                         : " (a cusp or a sharp turn in the curve)"));
+}
+
+}  // namespace flypath::app

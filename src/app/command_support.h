@@ -1,0 +1,23 @@
+#pragma once
+
+// Pieces several commands share: option parsing, durations, and the path warnings.
+
+#include <string>
+#include <utility>
+
+#include "path/camera_path.h"
+#include "path/frame_sampler.h"
+
+namespace flypath::app {
+
+// "1280x720" -> (1280, 720), each side from 1 to maxSide. Throws Error located at `option`.
+std::pair<int, int> parseImageSize(const std::string& text, const std::string& option, int maxSide);
+
+// "12.3s", "4m05s", "1h02m03s".
+std::string formatDuration(double seconds);
+
+// Warnings on stderr about frames where a fallback fired (vanishing velocity) or the gaze
+// jumps, located at the curve (or the look-at point) in the path file.
+void warnAboutFallbacks(const path::SampledPath& sampled, const path::CameraPath& path);
+
+}  // namespace flypath::app

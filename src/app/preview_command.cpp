@@ -1,0 +1,159 @@
+// `flypath preview SCENE.yaml PATH.yaml -o sheet.png`: a contact sheet of evenly spaced
+// frames, rendered fast (small, few samples, one bounce), to see what the path will show.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "app/command_support.h"
+#include "app/commands.h"
+#include "core/atomic_file.h"
+#include "image/tone_map.h"
+#include "parse/path_loader.h"
+#include "parse/scene_loader.h"
+#include "plot/canvas.h"
+#include "plot/contact_sheet.h"
+#include "render/renderer.h"
+
+namespace flypath::app {
+
+namespace {
+
+struct PreviewCommandOptions {
+  std::string sceneFile;
+  std::string pathFile;
+  std::string output;
+  int count = 12;
+  std::string size = "320x180";
+  int spp = 4;
+  int bounces = 1;
+  int columns = 0;
+  int threads = 0;
+  bool quiet = false;
+};
+
+// The largest contact sheet side, in tiles' pixels: enough for 64 columns of 256.
+constexpr int kMaxSheetSide = 16384;
+
+}  // namespace
+
+std::vector<int> previewFrames(int frameCount, int count) {
+  std::vector<int> frames;
+  if (count >= frameCount) {
+    for (int f = 0; f < frameCount; ++f) frames.push_back(f);
+  } else if (count == 1) {
+    frames.push_back((frameCount - 1) / 2);
+  } else {
+    for (int i = 0; i < count; ++i)
+      frames.push_back(static_cast<int>(std::lround(double(i) * (frameCount - 1) / (count - 1))));
+  }
+  return frames;
+}
+
+namespace {
+
+void runPreview(const PreviewCommandOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  plot::plotFormatFromPath(options.output);
+  const auto [width, height] = parseImageSize(options.size, "--size", parse::kMaxImageSide);
+  const path::CameraPath path = parse::loadCameraPath(options.pathFile);
+  const path::SampledPath sampled = path::samplePath(path);
+  const std::vector<int> frames = previewFrames(sampled.summary.frameCount, options.count);
+  const plot::ContactSheetLayout layout =
+      plot::contactSheetLayout(static_cast<int>(frames.size()), width, height, options.columns);
+  if (layout.width > kMaxSheetSide || layout.height > kMaxSheetSide)
+    throw Error(
+        SourceLoc{"--size", 0, 0},
+        fmt::format("a sheet of {} frames of {}x{} would be {}x{} pixels; at most {} "
+                    "each way: give a smaller --size or --count, or --columns",
+                    frames.size(), width, height, layout.width, layout.height, kMaxSheetSide));
+  // The output folder must take the file before minutes go into rendering (nothing is
+  // written: the probe's temporary file is removed).
+  { AtomicFile probe(options.output, true); }
+
+  if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
+  const scene::Scene scene = parse::loadScene(options.sceneFile);
+  render::RenderOptions renderOptions;
+  renderOptions.width = width;
+  renderOptions.height = height;
+  renderOptions.samplesPerPixel = options.spp;
+  renderOptions.maxBounces = options.bounces;
+  renderOptions.threads = options.threads;
+  render::Renderer renderer(scene, renderOptions);
+  image::ToneMapSettings toneMap;
+  toneMap.exposureStops = scene.render.exposure;
+
+  plot::ContactSheet sheet;
+  sheet.title = fmt::format("{}   along   {}", options.sceneFile, options.pathFile);
+  sheet.columns = options.columns;
+  const auto renderStart = Clock::now();
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const path::CameraFrame& camera = sampled.frames[static_cast<size_t>(frames[k])];
+    render::Film film = renderer.renderFrame(camera, path.camera.fovYDegrees, camera.frame);
+    image::FloatImage linear;
+    linear.width = film.width;
+    linear.height = film.height;
+    linear.pixels = std::move(film.rgba);
+    image::DisplayImage display = image::toneMapImage(linear, toneMap, /*alpha=*/false);
+    plot::SheetTile tile;
+    tile.width = display.width;
+    tile.height = display.height;
+    tile.rgb = std::move(display.pixels);
+    tile.label = fmt::format("frame {}   {:.2f} s", camera.frame, camera.timeSeconds);
+    sheet.tiles.push_back(std::move(tile));
+    if (!options.quiet)
+      std::fprintf(stderr, "preview frame %d: %zu of %zu\n", camera.frame, k + 1, frames.size());
+  }
+  const double renderSeconds = std::chrono::duration<double>(Clock::now() - renderStart).count();
+  sheet.subtitle = fmt::format(
+      "{} of {} frames ({:.3g} s at {:g} fps), {}x{}, {} spp, {} bounce{}, rendered in {}",
+      frames.size(), sampled.summary.frameCount, sampled.summary.durationSeconds,
+      sampled.summary.fps, width, height, renderer.settings().samplesPerPixel,
+      renderer.settings().maxBounces, renderer.settings().maxBounces == 1 ? "" : "s",
+      formatDuration(renderSeconds));
+  plot::writeContactSheet(options.output, sheet);
+  if (!options.quiet)
+    std::fprintf(
+        stderr, "wrote a contact sheet of %zu frames to %s in %s\n", frames.size(),
+        options.output.c_str(),
+        formatDuration(std::chrono::duration<double>(Clock::now() - start).count()).c_str());
+}
+
+}  // namespace
+
+void registerPreviewCommand(CLI::App& app) {
+  auto options = std::make_shared<PreviewCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "preview",
+      "Render a contact sheet: COUNT evenly spaced frames of the path (the first and the last\n"
+      "among them), small and fast, tiled in a grid and labelled with frame number and time.\n"
+      "PNG, SVG or PDF by the output's extension.");
+  command->add_option("scene", options->sceneFile, "Scene file (scenes/*.yaml)")->required();
+  command->add_option("path", options->pathFile, "Camera path file (paths/*.yaml)")->required();
+  command
+      ->add_option("-o,--output", options->output,
+                   "Contact sheet file: .png, .svg or .pdf (written whole or not at all)")
+      ->required();
+  command->add_option("--count", options->count, "Frames on the sheet (default 12)")
+      ->check(CLI::Range(1, 1024));
+  command->add_option("--size", options->size, "Size of each frame WIDTHxHEIGHT (default 320x180)");
+  command->add_option("--spp", options->spp, "Samples per pixel (default 4)")
+      ->check(CLI::Range(1, parse::kMaxSamplesPerPixel));
+  command->add_option("--bounces", options->bounces, "Maximum bounces (default 1)")
+      ->check(CLI::Range(0, parse::kMaxBounces));
+  command
+      ->add_option("--columns", options->columns,
+                   "Frames per row (default 0: the sheet closest to 16:9)")
+      ->check(CLI::Range(0, 1024));
+  command->add_option("--threads", options->threads, "Worker threads (default 0: all cores)")
+      ->check(CLI::Range(0, 1024));
+  command->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
+  command->callback([options] { runPreview(*options); });
+}
+
+}  // namespace flypath::app

@@ -1,0 +1,19 @@
+# Pictures of paths: the path plot (projections, perspective, strip charts) and the preview
+# contact sheet, drawn with Cairo and written as PNG, SVG or PDF. The only module that knows
+# Cairo; it stays out of the public headers (linked PRIVATE). No YAML, no Embree.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo>=1.16 cairo-png cairo-svg cairo-pdf)
+
+add_library(flypath_plot
+  canvas.cpp
+  colormap.cpp
+  contact_sheet.cpp
+  nice_ticks.cpp
+  path_plot.cpp
+  plot_layout.cpp
+  plot_samples.cpp
+  projection.cpp)
+target_include_directories(flypath_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(flypath_plot
+  PUBLIC flypath_path flypath_geometry flypath_core flypath_glm
+  PRIVATE PkgConfig::Cairo fmt::fmt flypath_warnings)

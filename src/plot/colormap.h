@@ -1,0 +1,20 @@
+#pragma once
+
+// The colour scale of speed along the plotted curve: viridis (van der Walt and Smith,
+// matplotlib 1.5, CC0), perceptually uniform, readable in grey and by the colour-blind.
+// Nothing else in a plot is drawn in these colours, so a pixel of this scale is the curve.
+
+#include <glm/vec3.hpp>
+
+namespace flypath::plot {
+
+// sRGB in [0, 1] for x in [0, 1] (clamped; NaN gives the colour of 0): piecewise linear
+// through viridis at x = 0, 1/8, ..., 1 (#440154, #482878, #3e4989, #31688e, #26828e,
+// #1f9e89, #35b779, #6ece58, #fde725).
+glm::dvec3 viridis(double x);
+
+// The smallest distance, in 8-bit sRGB units (0 ... 255 per channel, Euclidean), from
+// `rgb255` to the scale: how far a pixel is from being curve-coloured.
+double distanceToViridis(const glm::dvec3& rgb255);
+
+}  // namespace flypath::plot

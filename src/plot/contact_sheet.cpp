@@ -1,0 +1,97 @@
+#include "plot/contact_sheet.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <cairo.h>
+
+#include "core/error.h"
+#include "plot/canvas.h"
+
+namespace flypath::plot {
+
+ContactSheetLayout contactSheetLayout(int count, int tileWidth, int tileHeight, int columns) {
+  ContactSheetLayout layout;
+  count = std::max(count, 1);
+  const int cellW = tileWidth + kSheetGap;
+  const int cellH = tileHeight + kSheetLabelHeight + kSheetGap;
+  if (columns <= 0) {
+    double best = 1e300;
+    for (int c = 1; c <= count; ++c) {
+      const int r = (count + c - 1) / c;
+      const double aspect = static_cast<double>(c * cellW) / (r * cellH);
+      const double misfit = std::abs(std::log(aspect / (16.0 / 9.0)));
+      if (misfit < best - 1e-12) best = misfit, columns = c;
+    }
+  }
+  layout.columns = std::min(columns, count);
+  layout.rows = (count + layout.columns - 1) / layout.columns;
+  layout.width = 2 * kSheetMargin + layout.columns * cellW - kSheetGap;
+  layout.height = 2 * kSheetMargin + kSheetTitleHeight + layout.rows * cellH - kSheetGap;
+  for (int k = 0; k < count; ++k) {
+    const int col = k % layout.columns;
+    const int row = k / layout.columns;
+    layout.tiles.push_back({static_cast<double>(kSheetMargin + col * cellW),
+                            static_cast<double>(kSheetMargin + kSheetTitleHeight + row * cellH),
+                            static_cast<double>(tileWidth), static_cast<double>(tileHeight)});
+  }
+  return layout;
+}
+
+namespace {
+
+// The tile as a Cairo image (native-endian 0xffRRGGBB words).
+cairo_surface_t* tileSurface(const SheetTile& tile) {
+  cairo_surface_t* surface =
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, tile.width, tile.height);
+  cairo_surface_flush(surface);
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  if (data == nullptr) return surface;  // creation failed; Cairo reports it on use
+  for (int y = 0; y < tile.height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    const std::uint8_t* src = tile.rgb.data() + static_cast<size_t>(y) * tile.width * 3;
+    for (int x = 0; x < tile.width; ++x, src += 3)
+      row[x] = 0xff000000u | (std::uint32_t(src[0]) << 16) | (std::uint32_t(src[1]) << 8) | src[2];
+  }
+  cairo_surface_mark_dirty(surface);
+  return surface;
+}
+
+}  // namespace
+
+void writeContactSheet(const std::string& file, const ContactSheet& sheet) {
+  const PlotFormat format = plotFormatFromPath(file);
+  if (sheet.tiles.empty())
+    throw Error(SourceLoc{file, 0, 0}, "a contact sheet needs at least one frame");
+  const int tileW = sheet.tiles.front().width;
+  const int tileH = sheet.tiles.front().height;
+  const ContactSheetLayout layout =
+      contactSheetLayout(static_cast<int>(sheet.tiles.size()), tileW, tileH, sheet.columns);
+  Canvas canvas(format, layout.width, layout.height, sheet.title);
+  cairo_t* cr = canvas.context();
+  const glm::dvec3 ink(0.12);
+  drawText(cr, sheet.title, {double(kSheetMargin), double(kSheetMargin)},
+           TextStyle{16.0, true, ink}, HAlign::Left, VAlign::Top);
+  drawText(cr, sheet.subtitle, {double(kSheetMargin), kSheetMargin + 22.0},
+           TextStyle{11.0, false, glm::dvec3(0.4)}, HAlign::Left, VAlign::Top);
+  for (size_t k = 0; k < sheet.tiles.size(); ++k) {
+    const SheetTile& tile = sheet.tiles[k];
+    if (tile.width != tileW || tile.height != tileH ||
+        tile.rgb.size() != static_cast<size_t>(tileW) * tileH * 3)
+      throw Error(SourceLoc{file, 0, 0}, "contact sheet tiles differ in size");
+    const PixelRect& r = layout.tiles[k];
+    cairo_surface_t* image = tileSurface(tile);
+    cairo_set_source_surface(cr, image, r.x, r.y);
+    // Whole-pixel placement and no filtering: the PNG holds the frames' own pixels.
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+    cairo_rectangle(cr, r.x, r.y, r.width, r.height);
+    cairo_fill(cr);
+    cairo_surface_destroy(image);
+    drawText(cr, tile.label, {r.x + 1.0, r.bottom() + 3.0}, TextStyle{11.0, false, ink},
+             HAlign::Left, VAlign::Top);
+  }
+  writeFileWhole(file, canvas.finish());
+}
+
+}  // namespace flypath::plot

@@ -1,0 +1,1016 @@
+#include "plot/path_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <optional>
+
+#include <cairo.h>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "core/error.h"
+#include "plot/canvas.h"
+#include "plot/colormap.h"
+#include "plot/nice_ticks.h"
+#include "plot/plot_samples.h"
+
+namespace flypath::plot {
+
+namespace {
+
+// Colours, none of them near the viridis scale (colormap.h), so the curve stays unmistakable.
+const glm::dvec3 kInk{0.12, 0.12, 0.12};
+const glm::dvec3 kMutedInk{0.40, 0.40, 0.40};
+const glm::dvec3 kGridLine{0.90, 0.90, 0.90};
+const glm::dvec3 kFrameLine{0.55, 0.55, 0.55};
+const glm::dvec3 kControl{0.50, 0.50, 0.50};
+const glm::dvec3 kGaze{0.84, 0.15, 0.16};
+const glm::dvec3 kUp{0.12, 0.47, 0.71};
+const glm::dvec3 kFallback{1.00, 0.50, 0.05};
+const glm::dvec3 kNearVertical{0.89, 0.47, 0.76};
+const glm::dvec3 kLookAt{0.55, 0.34, 0.29};
+const glm::dvec3 kBoundsLine{0.62, 0.62, 0.64};
+// Scene silhouettes alternate between two neutral greys, so neighbouring objects separate.
+const glm::dvec3 kSceneFill[2] = {{0.88, 0.88, 0.89}, {0.82, 0.82, 0.84}};
+
+constexpr double kCurveWidth = 2.6;
+
+// A panel's projection: a pixel, or nothing for a point the view cannot show (behind the
+// perspective camera).
+using Project = std::function<std::optional<glm::dvec2>(const glm::dvec3&)>;
+
+Project projectOrtho(const OrthoMapping& m) {
+  return [m](const glm::dvec3& p) -> std::optional<glm::dvec2> { return m.toPixel(p); };
+}
+
+Project projectPerspective(const PerspectiveMapping& m) {
+  return [m](const glm::dvec3& p) { return m.toPixel(p); };
+}
+
+Bounds3 meshBounds(const geometry::TriangleMesh& mesh) {
+  Bounds3 b;
+  for (const glm::dvec3& p : mesh.positions) b.add(p);
+  return b;
+}
+
+// Everything drawn, derived once from the input.
+struct PlotData {
+  explicit PlotData(const PathPlotInput& in) : input(in) {}
+  const PathPlotInput& input;
+  std::vector<CurveSample> samples;
+  std::vector<glm::dvec3> knots;
+  std::vector<glm::dvec3> controlPoints;
+  std::vector<double> weights;
+  std::vector<Bounds3> objectBounds;
+  double speedLo = 0.0;
+  double speedHi = 0.0;
+  int gazeEvery = 1;
+  int tickEvery = 1;
+  double glyphLength = 1.0;  // world length of a gaze arrow or frustum
+  PathPlotLayout layout;
+
+  // Where `speed` falls on the colour scale.
+  double speedFraction(double speed) const {
+    if (!(speedHi - speedLo > 1e-9 * std::max(1.0, speedHi))) return 0.5;
+    return std::clamp((speed - speedLo) / (speedHi - speedLo), 0.0, 1.0);
+  }
+};
+
+Bounds3 pathBounds(const PathPlotInput& input, const std::vector<CurveSample>& samples) {
+  Bounds3 b;
+  for (const CurveSample& s : samples) b.add(s.position);
+  for (const glm::dvec3& p : input.path->curve.controlPoints()) b.add(p);
+  if (input.path->camera.lookAt) b.add(*input.path->camera.lookAt);
+  return b;
+}
+
+int autoStep(int frameCount, int target) {
+  return niceIntegerStep(static_cast<double>(std::max(1, frameCount - 1)) / target);
+}
+
+PlotData preparePlot(const PathPlotInput& input, const PathPlotOptions& options) {
+  PlotData data(input);
+  const path::CameraPath& path = *input.path;
+  const path::SampledPath& sampled = *input.sampled;
+  data.samples = sampleForPlot(path, sampled);
+  data.knots = knotPositions(path.curve);
+  data.controlPoints = path.curve.controlPoints();
+  data.weights = path.curve.weights();
+  for (const PlotObject& object : input.objects)
+    data.objectBounds.push_back(meshBounds(*object.mesh));
+  data.speedLo = sampled.summary.minSpeed;
+  data.speedHi = sampled.summary.maxSpeed;
+  data.gazeEvery = gazeStep(options, sampled.summary.frameCount);
+  data.tickEvery = tickStep(options, sampled.summary.frameCount);
+  const Bounds3 view = plotViewBounds(pathBounds(input, data.samples), data.objectBounds);
+  data.layout =
+      layoutPathPlot(options.width, options.height, view, dominantAxis(path.camera.worldUp));
+  const glm::dvec3 extent = pathBounds(input, data.samples).extent();
+  data.glyphLength = 0.09 * std::max({extent.x, extent.y, extent.z, 1e-9});
+  return data;
+}
+
+// ---- drawing helpers ----
+
+void clipTo(cairo_t* cr, const PixelRect& r) {
+  cairo_rectangle(cr, r.x, r.y, r.width, r.height);
+  cairo_clip(cr);
+}
+
+void strokeLine(cairo_t* cr, glm::dvec2 a, glm::dvec2 b, const glm::dvec3& color, double width,
+                double alpha = 1.0) {
+  cairo_move_to(cr, a.x, a.y);
+  cairo_line_to(cr, b.x, b.y);
+  setColor(cr, color, alpha);
+  cairo_set_line_width(cr, width);
+  cairo_stroke(cr);
+}
+
+void circle(cairo_t* cr, glm::dvec2 c, double radius) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, c.x, c.y, radius, 0.0, 2.0 * M_PI);
+}
+
+void ring(cairo_t* cr, glm::dvec2 c, double radius, const glm::dvec3& color, double width) {
+  circle(cr, c, radius);
+  setColor(cr, color);
+  cairo_set_line_width(cr, width);
+  cairo_stroke(cr);
+}
+
+void arrow(cairo_t* cr, glm::dvec2 from, glm::dvec2 to, const glm::dvec3& color, double width) {
+  strokeLine(cr, from, to, color, width);
+  const glm::dvec2 d = to - from;
+  const double length = glm::length(d);
+  if (length < 4.0) return;
+  const glm::dvec2 u = d / length;
+  const glm::dvec2 n(-u.y, u.x);
+  const double head = std::min(7.0, 0.45 * length);
+  cairo_move_to(cr, to.x, to.y);
+  const glm::dvec2 l = to - head * u + 0.45 * head * n;
+  const glm::dvec2 r = to - head * u - 0.45 * head * n;
+  cairo_line_to(cr, l.x, l.y);
+  cairo_line_to(cr, r.x, r.y);
+  cairo_close_path(cr);
+  setColor(cr, color);
+  cairo_fill(cr);
+}
+
+void diamond(cairo_t* cr, glm::dvec2 c, double size, const glm::dvec3& color) {
+  cairo_move_to(cr, c.x, c.y - size);
+  cairo_line_to(cr, c.x + size, c.y);
+  cairo_line_to(cr, c.x, c.y + size);
+  cairo_line_to(cr, c.x - size, c.y);
+  cairo_close_path(cr);
+  setColor(cr, color);
+  cairo_fill(cr);
+}
+
+void cross(cairo_t* cr, glm::dvec2 c, double size, const glm::dvec3& color, double width) {
+  strokeLine(cr, c + glm::dvec2(-size, -size), c + glm::dvec2(size, size), color, width);
+  strokeLine(cr, c + glm::dvec2(-size, size), c + glm::dvec2(size, -size), color, width);
+}
+
+const TextStyle kTickText{10.0, false, kMutedInk};
+
+// Labels that would overlap one already placed in a panel are left out: frame numbers crowd
+// where the camera moves slowly, and a legible subset beats an unreadable smudge.
+class LabelPlacer {
+ public:
+  bool place(const PixelRect& r) {
+    for (const PixelRect& p : placed_)
+      if (r.x < p.right() && p.x < r.right() && r.y < p.bottom() && p.y < r.bottom()) return false;
+    placed_.push_back(r);
+    return true;
+  }
+
+ private:
+  std::vector<PixelRect> placed_;
+};
+
+// The box of a one-line label of `style` drawn at `at` with the given alignment.
+PixelRect labelBox(cairo_t* cr, const std::string& text, glm::dvec2 at, const TextStyle& style,
+                   HAlign h, VAlign v) {
+  const double w = textWidth(cr, text, style) + 2.0;
+  const double height = style.size * 1.15;
+  const double x = h == HAlign::Left ? at.x : h == HAlign::Centre ? at.x - 0.5 * w : at.x - w;
+  const double y = v == VAlign::Top      ? at.y
+                   : v == VAlign::Middle ? at.y - 0.5 * height
+                                         : at.y - 0.8 * height;
+  return {x, y, w, height};
+}
+const TextStyle kLabelText{11.0, false, kInk};
+const TextStyle kPanelTitle{12.0, true, kInk};
+
+// ---- the scene ----
+
+// The objects' silhouettes: every triangle filled into an offscreen image (the union of
+// triangles fills once with the nonzero rule, so overlaps do not darken), then painted into
+// the panel. An image rather than paths keeps an SVG or PDF of a million-triangle scene small;
+// for them it is drawn at twice the resolution.
+void drawSceneLayer(cairo_t* cr, bool vector, const PixelRect& panel, const Project& project,
+                    const PlotData& data) {
+  if (data.input.objects.empty()) return;
+  const double supersample = vector ? 2.0 : 1.0;
+  const int w = std::max(1, static_cast<int>(std::ceil(panel.width * supersample)));
+  const int h = std::max(1, static_cast<int>(std::ceil(panel.height * supersample)));
+  cairo_surface_t* layer = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* lc = cairo_create(layer);
+  cairo_scale(lc, supersample, supersample);
+  cairo_translate(lc, -panel.x, -panel.y);
+  cairo_set_fill_rule(lc, CAIRO_FILL_RULE_WINDING);
+  for (size_t k = 0; k < data.input.objects.size(); ++k) {
+    const geometry::TriangleMesh& mesh = *data.input.objects[k].mesh;
+    std::vector<std::optional<glm::dvec2>> pixels(mesh.positions.size());
+    for (size_t v = 0; v < mesh.positions.size(); ++v) pixels[v] = project(mesh.positions[v]);
+    for (const glm::uvec3& tri : mesh.triangles) {
+      const auto& a = pixels[tri.x];
+      const auto& b = pixels[tri.y];
+      const auto& c = pixels[tri.z];
+      if (!a || !b || !c) continue;
+      // Orientation does not matter for the union, except that the nonzero rule would
+      // cancel overlapping triangles of opposite winding: make every one counter-clockwise.
+      const double area = (b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y);
+      const glm::dvec2& second = area >= 0.0 ? *b : *c;
+      const glm::dvec2& third = area >= 0.0 ? *c : *b;
+      cairo_move_to(lc, a->x, a->y);
+      cairo_line_to(lc, second.x, second.y);
+      cairo_line_to(lc, third.x, third.y);
+      cairo_close_path(lc);
+    }
+    setColor(lc, kSceneFill[k % 2]);
+    cairo_fill(lc);
+  }
+  cairo_destroy(lc);
+  cairo_save(cr);
+  cairo_translate(cr, panel.x, panel.y);
+  cairo_scale(cr, 1.0 / supersample, 1.0 / supersample);
+  cairo_set_source_surface(cr, layer, 0.0, 0.0);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(layer);
+}
+
+// The objects' bounds: a rectangle in an orthographic view, a box in the perspective one.
+void drawObjectBounds(cairo_t* cr, const Project& project, const PlotData& data) {
+  cairo_save(cr);
+  const double dash[] = {4.0, 3.0};
+  cairo_set_dash(cr, dash, 2, 0.0);
+  for (size_t k = 0; k < data.objectBounds.size(); ++k) {
+    const Bounds3& b = data.objectBounds[k];
+    if (b.empty()) continue;
+    for (int edge = 0; edge < 12; ++edge) {
+      // Edge `edge` runs along axis edge / 4 with the other two corners' bits from edge % 4.
+      const int axis = edge / 4;
+      glm::dvec3 p0, p1;
+      for (int i = 0, bit = 0; i < 3; ++i) {
+        if (i == axis) {
+          p0[i] = b.lo[i];
+          p1[i] = b.hi[i];
+        } else {
+          p0[i] = p1[i] = ((edge % 4) >> bit++) & 1 ? b.hi[i] : b.lo[i];
+        }
+      }
+      const auto a = project(p0);
+      const auto c = project(p1);
+      if (a && c) cairo_move_to(cr, a->x, a->y), cairo_line_to(cr, c->x, c->y);
+    }
+    setColor(cr, kBoundsLine);
+    cairo_set_line_width(cr, 0.8);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+}
+
+// ---- the path ----
+
+void drawControlPolygon(cairo_t* cr, const Project& project, const PlotData& data,
+                        bool labelWeights) {
+  cairo_save(cr);
+  const double dash[] = {5.0, 3.0};
+  cairo_set_dash(cr, dash, 2, 0.0);
+  bool started = false;
+  for (const glm::dvec3& p : data.controlPoints) {
+    const auto q = project(p);
+    if (!q) {
+      started = false;
+      continue;
+    }
+    if (started)
+      cairo_line_to(cr, q->x, q->y);
+    else
+      cairo_move_to(cr, q->x, q->y);
+    started = true;
+  }
+  setColor(cr, kControl);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+
+  double meanWeight = 0.0;
+  for (double w : data.weights) meanWeight += w / static_cast<double>(data.weights.size());
+  const bool uneven = std::any_of(data.weights.begin(), data.weights.end(), [&](double w) {
+    return std::abs(w - meanWeight) > 1e-12 * meanWeight;
+  });
+  for (size_t k = 0; k < data.controlPoints.size(); ++k) {
+    const auto q = project(data.controlPoints[k]);
+    if (!q) continue;
+    // The marker's area is proportional to the weight.
+    const double radius = std::clamp(3.5 * std::sqrt(data.weights[k] / meanWeight), 1.5, 11.0);
+    circle(cr, *q, radius);
+    setColor(cr, glm::dvec3(1.0));
+    cairo_fill_preserve(cr);
+    setColor(cr, kControl);
+    cairo_set_line_width(cr, 1.1);
+    cairo_stroke(cr);
+    if (labelWeights && uneven)
+      drawText(cr, fmt::format("w {:.3g}", data.weights[k]), *q + glm::dvec2(radius + 2.0, -3.0),
+               kTickText);
+  }
+}
+
+// Runs of consecutive frames, as [first, last] pairs.
+std::vector<std::pair<int, int>> frameRuns(const std::vector<int>& frames) {
+  std::vector<std::pair<int, int>> runs;
+  for (int f : frames) {
+    if (!runs.empty() && runs.back().second + 1 == f)
+      runs.back().second = f;
+    else
+      runs.push_back({f, f});
+  }
+  return runs;
+}
+
+// Stretches of frames whose up vector is not level (near-vertical gaze) as a wide pink band
+// under the curve; a single such frame as a pink ring.
+void drawNearVerticalStretches(cairo_t* cr, const Project& project, const PlotData& data) {
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  cairo_save(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const auto& [first, last] : frameRuns(data.input.sampled->summary.nearVerticalFrames)) {
+    const double t0 = frames[static_cast<size_t>(first)].timeSeconds;
+    const double t1 = frames[static_cast<size_t>(last)].timeSeconds;
+    if (first == last) {
+      if (const auto q = project(frames[static_cast<size_t>(first)].position))
+        ring(cr, *q, 8.0, kNearVertical, 2.0);
+      continue;
+    }
+    bool started = false;
+    for (const CurveSample& s : data.samples) {
+      if (s.timeSeconds < t0 || s.timeSeconds > t1) continue;
+      const auto q = project(s.position);
+      if (!q) continue;
+      if (started)
+        cairo_line_to(cr, q->x, q->y);
+      else
+        cairo_move_to(cr, q->x, q->y);
+      started = true;
+    }
+    setColor(cr, kNearVertical, 0.55);
+    cairo_set_line_width(cr, 10.0);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+}
+
+// The curve, segment by segment in the colour of its speed; runs of one 8-bit colour are
+// stroked as one path.
+void drawCurve(cairo_t* cr, const Project& project, const PlotData& data) {
+  cairo_save(cr);
+  cairo_set_line_width(cr, kCurveWidth);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  int currentCode = -1;
+  std::optional<glm::dvec2> previous;
+  auto flush = [&] {
+    if (currentCode >= 0) {
+      setColor(cr, viridis(currentCode / 255.0));
+      cairo_stroke(cr);
+    }
+  };
+  for (size_t k = 0; k < data.samples.size(); ++k) {
+    const auto q = project(data.samples[k].position);
+    if (q && previous) {
+      const double mid = 0.5 * (data.samples[k - 1].speed + data.samples[k].speed);
+      const int code = static_cast<int>(std::lround(255.0 * data.speedFraction(mid)));
+      if (code != currentCode) {
+        flush();
+        currentCode = code;
+        cairo_move_to(cr, previous->x, previous->y);
+      }
+      cairo_line_to(cr, q->x, q->y);
+    } else if (!q) {
+      flush();
+      currentCode = -1;
+    }
+    previous = q;
+  }
+  flush();
+  cairo_restore(cr);
+}
+
+// The tangent direction of the projected curve at frame f, from its neighbours; nothing where
+// the curve runs along the view direction.
+std::optional<glm::dvec2> projectedTangent(const Project& project,
+                                           const std::vector<path::CameraFrame>& frames, size_t f) {
+  const size_t a = f > 0 ? f - 1 : f;
+  const size_t b = f + 1 < frames.size() ? f + 1 : f;
+  const auto pa = project(frames[a].position);
+  const auto pb = project(frames[b].position);
+  if (!pa || !pb) return std::nullopt;
+  const glm::dvec2 d = *pb - *pa;
+  const double length = glm::length(d);
+  if (length < 1e-6) return std::nullopt;
+  return d / length;
+}
+
+void drawFrameTicks(cairo_t* cr, const Project& project, const PlotData& data,
+                    LabelPlacer& labels) {
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  for (size_t f = 0; f < frames.size(); f += static_cast<size_t>(data.tickEvery)) {
+    const auto q = project(frames[f].position);
+    if (!q) continue;
+    const auto tangent = projectedTangent(project, frames, f);
+    glm::dvec2 normal(0.0, -1.0);
+    if (tangent) {
+      normal = glm::dvec2(-tangent->y, tangent->x);
+      strokeLine(cr, *q - 5.0 * normal, *q + 5.0 * normal, kInk, 1.0);
+    } else {
+      circle(cr, *q, 2.0);
+      setColor(cr, kInk);
+      cairo_fill(cr);
+    }
+    const std::string text = std::to_string(frames[f].frame);
+    const glm::dvec2 at = *q + 11.0 * normal;
+    if (labels.place(labelBox(cr, text, at, kTickText, HAlign::Centre, VAlign::Middle)))
+      drawText(cr, text, at, kTickText, HAlign::Centre, VAlign::Middle);
+  }
+}
+
+void drawGazeGlyphs(cairo_t* cr, const Project& project, const PlotData& data) {
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  for (size_t f = 0; f < frames.size(); f += static_cast<size_t>(data.gazeEvery)) {
+    const path::CameraFrame& frame = frames[f];
+    const auto p = project(frame.position);
+    const auto g = project(frame.position + data.glyphLength * frame.gaze);
+    const auto u = project(frame.position + 0.5 * data.glyphLength * frame.up);
+    if (!p) continue;
+    if (u) {
+      strokeLine(cr, *p, *u, kUp, 1.3);
+      circle(cr, *u, 2.0);
+      setColor(cr, kUp);
+      cairo_fill(cr);
+    }
+    if (g) arrow(cr, *p, *g, kGaze, 1.6);
+  }
+}
+
+// A camera frustum: the apex at the camera, the image rectangle glyphLength ahead, and a
+// small triangle on its top edge pointing up (as modelling programs draw cameras).
+void drawFrustums(cairo_t* cr, const Project& project, const PlotData& data) {
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  const double tanY = std::tan(0.5 * data.input.path->camera.fovYDegrees * M_PI / 180.0);
+  const double tanX = tanY * data.input.frustumAspect;
+  const double d = data.glyphLength;
+  for (size_t f = 0; f < frames.size(); f += static_cast<size_t>(data.gazeEvery)) {
+    const path::CameraFrame& c = frames[f];
+    const glm::dvec3 centre = c.position + d * c.gaze;
+    const glm::dvec3 corners[4] = {
+        centre + d * (-tanX * c.right + tanY * c.up), centre + d * (tanX * c.right + tanY * c.up),
+        centre + d * (tanX * c.right - tanY * c.up), centre + d * (-tanX * c.right - tanY * c.up)};
+    const auto apex = project(c.position);
+    std::optional<glm::dvec2> q[4];
+    for (int k = 0; k < 4; ++k) q[k] = project(corners[k]);
+    if (!apex || !q[0] || !q[1] || !q[2] || !q[3]) continue;
+    for (int k = 0; k < 4; ++k) {
+      cairo_move_to(cr, apex->x, apex->y);
+      cairo_line_to(cr, q[k]->x, q[k]->y);
+    }
+    cairo_move_to(cr, q[0]->x, q[0]->y);
+    for (int k = 1; k < 4; ++k) cairo_line_to(cr, q[k]->x, q[k]->y);
+    cairo_close_path(cr);
+    setColor(cr, kGaze);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    const auto t0 = project(centre + d * (-0.35 * tanX * c.right + 1.1 * tanY * c.up));
+    const auto t1 = project(centre + d * (0.35 * tanX * c.right + 1.1 * tanY * c.up));
+    const auto t2 = project(centre + d * (1.6 * tanY * c.up));
+    if (t0 && t1 && t2) {
+      cairo_move_to(cr, t0->x, t0->y);
+      cairo_line_to(cr, t1->x, t1->y);
+      cairo_line_to(cr, t2->x, t2->y);
+      cairo_close_path(cr);
+      setColor(cr, kUp);
+      cairo_fill(cr);
+    }
+  }
+}
+
+void drawMarkers(cairo_t* cr, const Project& project, const PlotData& data) {
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  const path::PathSummary& summary = data.input.sampled->summary;
+  for (const glm::dvec3& k : data.knots)
+    if (const auto q = project(k)) diamond(cr, *q, 4.0, kInk);
+  for (int f : summary.velocityFallbackFrames)
+    if (const auto q = project(frames[static_cast<size_t>(f)].position))
+      ring(cr, *q, 7.0, kFallback, 2.0);
+  for (int f : summary.gazeJumpFrames)
+    if (const auto q = project(frames[static_cast<size_t>(f)].position))
+      cross(cr, *q, 6.0, kGaze, 2.0);
+
+  if (const auto start = project(frames.front().position)) {
+    ring(cr, *start, 5.5, kInk, 1.8);
+    drawText(cr, "start", *start + glm::dvec2(8.0, -8.0), kLabelText);
+  }
+  if (const auto end = project(frames.back().position)) {
+    cairo_rectangle(cr, end->x - 4.5, end->y - 4.5, 9.0, 9.0);
+    setColor(cr, kInk);
+    cairo_fill(cr);
+    drawText(cr, "end", *end + glm::dvec2(8.0, -8.0), kLabelText);
+  }
+  if (const auto& lookAt = data.input.path->camera.lookAt) {
+    if (const auto q = project(*lookAt)) {
+      ring(cr, *q, 6.0, kLookAt, 1.6);
+      strokeLine(cr, *q - glm::dvec2(10.0, 0.0), *q + glm::dvec2(10.0, 0.0), kLookAt, 1.2);
+      strokeLine(cr, *q - glm::dvec2(0.0, 10.0), *q + glm::dvec2(0.0, 10.0), kLookAt, 1.2);
+      drawText(cr, "look at", *q + glm::dvec2(9.0, 12.0), TextStyle{10.0, false, kLookAt},
+               HAlign::Left, VAlign::Top);
+    }
+  }
+}
+
+// ---- panels ----
+
+void drawPanelFrame(cairo_t* cr, const PixelRect& r) {
+  cairo_rectangle(cr, r.x + 0.5, r.y + 0.5, r.width - 1.0, r.height - 1.0);
+  setColor(cr, kFrameLine);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+}
+
+// The ticks of both axes of an orthographic panel: one step for both (the scale is the same
+// both ways), about one tick per 70 pixels.
+std::pair<Ticks, Ticks> orthoTicks(const OrthoMapping& m) {
+  const glm::dvec2 hr = m.horizontalRange();
+  const glm::dvec2 vr = m.verticalRange();
+  const double span = std::max(hr.y - hr.x, vr.y - vr.x);
+  const double pixels = std::max(m.panel.width, m.panel.height);
+  const double step = niceTicks(0.0, span, std::max(2, static_cast<int>(pixels / 70.0))).step;
+  return {ticksWithStep(hr.x, hr.y, step), ticksWithStep(vr.x, vr.y, step)};
+}
+
+void drawOrthoGrid(cairo_t* cr, const OrthoMapping& m, const Ticks& h, const Ticks& v) {
+  const PixelRect& r = m.panel;
+  for (double value : h.values) {
+    glm::dvec3 w(0.0);
+    w[m.view.horizontalAxis] = value;
+    const double x = m.toPixel(w).x;
+    strokeLine(cr, {x, r.y}, {x, r.bottom()}, kGridLine, 1.0);
+  }
+  for (double value : v.values) {
+    glm::dvec3 w(0.0);
+    w[m.view.verticalAxis] = value;
+    const double y = m.toPixel(w).y;
+    strokeLine(cr, {r.x, y}, {r.right(), y}, kGridLine, 1.0);
+  }
+}
+
+void drawOrthoTickLabels(cairo_t* cr, const OrthoMapping& m, const Ticks& h, const Ticks& v) {
+  const PixelRect& r = m.panel;
+  for (double value : h.values) {
+    glm::dvec3 w(0.0);
+    w[m.view.horizontalAxis] = value;
+    const double x = m.toPixel(w).x;
+    strokeLine(cr, {x, r.bottom()}, {x, r.bottom() + 4.0}, kFrameLine, 1.0);
+    drawText(cr, tickLabel(value, h.step), {x, r.bottom() + 6.0}, kTickText, HAlign::Centre,
+             VAlign::Top);
+  }
+  for (double value : v.values) {
+    glm::dvec3 w(0.0);
+    w[m.view.verticalAxis] = value;
+    const double y = m.toPixel(w).y;
+    strokeLine(cr, {r.x - 4.0, y}, {r.x, y}, kFrameLine, 1.0);
+    drawText(cr, tickLabel(value, v.step), {r.x - 6.0, y}, kTickText, HAlign::Right,
+             VAlign::Middle);
+  }
+  const TextStyle axisText{11.0, true, kMutedInk};
+  drawText(cr, axisName(m.view.horizontalAxis), {r.right(), r.bottom() + 20.0}, axisText,
+           HAlign::Right, VAlign::Top);
+  drawText(cr, axisName(m.view.verticalAxis), {r.x - 44.0, r.y}, axisText, HAlign::Left,
+           VAlign::Top);
+}
+
+void drawPanelTitle(cairo_t* cr, const PixelRect& r, const std::string& title,
+                    const std::string& detail) {
+  drawText(cr, title, {r.x, r.y - 7.0}, kPanelTitle);
+  drawText(cr, detail, {r.x + textWidth(cr, title, kPanelTitle) + 8.0, r.y - 7.0}, kTickText);
+}
+
+// What every view draws over its background, back to front.
+void drawPathLayers(cairo_t* cr, const Project& project, const PlotData& data, bool ortho,
+                    bool labelWeights) {
+  drawObjectBounds(cr, project, data);
+  drawControlPolygon(cr, project, data, labelWeights);
+  drawNearVerticalStretches(cr, project, data);
+  drawCurve(cr, project, data);
+  // The start and end labels (drawMarkers) come first; frame numbers fill in around them.
+  LabelPlacer labels;
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  for (const auto* frame : {&frames.front(), &frames.back()})
+    if (const auto q = project(frame->position))
+      labels.place(labelBox(cr, frame == &frames.front() ? "start" : "end",
+                            *q + glm::dvec2(8.0, -8.0), kLabelText, HAlign::Left,
+                            VAlign::Baseline));
+  drawFrameTicks(cr, project, data, labels);
+  if (ortho)
+    drawGazeGlyphs(cr, project, data);
+  else
+    drawFrustums(cr, project, data);
+  drawMarkers(cr, project, data);
+}
+
+void drawOrthoPanel(cairo_t* cr, bool vector, const OrthoMapping& m, const PlotData& data) {
+  const PixelRect& r = m.panel;
+  const int depthAxis = 3 - m.view.horizontalAxis - m.view.verticalAxis;
+  const char* looking = m.view.kind == OrthoViewKind::Top     ? "looking down -"
+                        : m.view.kind == OrthoViewKind::Front ? "looking along +"
+                                                              : "looking along -";
+  drawPanelTitle(cr, r, m.view.name,
+                 fmt::format("{} right, {} up, {}{}; scene units", axisName(m.view.horizontalAxis),
+                             axisName(m.view.verticalAxis), looking, axisName(depthAxis)));
+  const auto [h, v] = orthoTicks(m);
+  cairo_save(cr);
+  clipTo(cr, r);
+  drawOrthoGrid(cr, m, h, v);
+  const Project project = projectOrtho(m);
+  drawSceneLayer(cr, vector, r, project, data);
+  drawPathLayers(cr, project, data, /*ortho=*/true, m.view.kind == OrthoViewKind::Top);
+  cairo_restore(cr);
+  drawOrthoTickLabels(cr, m, h, v);
+  drawPanelFrame(cr, r);
+}
+
+// A grid on the ground (the lowest level of the view bounds) for depth, and the world axes
+// as a small triad in the corner.
+void drawPerspectiveGround(cairo_t* cr, const PerspectiveMapping& m, const PlotData& data) {
+  const Bounds3& b = data.layout.viewBounds;
+  const int k = data.layout.upAxis;
+  const int a = (k + 1) % 3;
+  const int c = (k + 2) % 3;
+  const Ticks ta = niceTicks(b.lo[a], b.hi[a], 8);
+  const Ticks tc = niceTicks(b.lo[c], b.hi[c], 8);
+  const double step = std::max(ta.step, tc.step);
+  const double loA = std::floor(b.lo[a] / step) * step, hiA = std::ceil(b.hi[a] / step) * step;
+  const double loC = std::floor(b.lo[c] / step) * step, hiC = std::ceil(b.hi[c] / step) * step;
+  auto ground = [&](double u, double v) {
+    glm::dvec3 p(0.0);
+    p[a] = u;
+    p[c] = v;
+    p[k] = b.lo[k];
+    return m.toPixel(p);
+  };
+  for (double u = loA; u <= hiA + 1e-9 * step; u += step) {
+    const auto p = ground(u, loC), q = ground(u, hiC);
+    if (p && q) strokeLine(cr, *p, *q, kGridLine, 1.0);
+  }
+  for (double v = loC; v <= hiC + 1e-9 * step; v += step) {
+    const auto p = ground(loA, v), q = ground(hiA, v);
+    if (p && q) strokeLine(cr, *p, *q, kGridLine, 1.0);
+  }
+}
+
+void drawAxisTriad(cairo_t* cr, const PerspectiveMapping& m) {
+  const glm::dvec2 origin(m.panel.x + 34.0, m.panel.bottom() - 30.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    glm::dvec3 e(0.0);
+    e[axis] = 1.0;
+    // The axis direction on screen (orthographic at the triad, which is small).
+    const glm::dvec2 d(glm::dot(e, m.right), -glm::dot(e, m.up));
+    const glm::dvec2 tip = origin + 20.0 * d;
+    arrow(cr, origin, tip, kMutedInk, 1.2);
+    const double length = glm::length(d);
+    const glm::dvec2 labelAt =
+        length > 1e-3 ? origin + (20.0 + 8.0) * d : origin + glm::dvec2(6.0, -6.0);
+    drawText(cr, axisName(axis), labelAt, TextStyle{10.0, true, kMutedInk}, HAlign::Centre,
+             VAlign::Middle);
+  }
+}
+
+void drawPerspectivePanel(cairo_t* cr, bool vector, const PlotData& data) {
+  const PerspectiveMapping& m = data.layout.perspective;
+  const PixelRect& r = m.panel;
+  drawPanelTitle(cr, r, "perspective",
+                 "frustums at the gaze frames; ground grid at the lowest level");
+  cairo_save(cr);
+  clipTo(cr, r);
+  drawPerspectiveGround(cr, m, data);
+  const Project project = projectPerspective(m);
+  drawSceneLayer(cr, vector, r, project, data);
+  drawPathLayers(cr, project, data, /*ortho=*/false, false);
+  drawAxisTriad(cr, m);
+  cairo_restore(cr);
+  drawPanelFrame(cr, r);
+}
+
+void drawColorBar(cairo_t* cr, const PlotData& data) {
+  const PixelRect& r = data.layout.colorBar;
+  drawText(cr, "speed", {r.x, r.y - 20.0}, TextStyle{11.0, true, kInk});
+  drawText(cr, "units/s", {r.x, r.y - 7.0}, kTickText);
+  const bool constant = !(data.speedHi - data.speedLo > 1e-9 * std::max(1.0, data.speedHi));
+  if (constant) {
+    cairo_rectangle(cr, r.x, r.y, r.width, r.height);
+    setColor(cr, viridis(0.5));
+    cairo_fill(cr);
+    drawText(cr, fmt::format("{:.4g}", data.speedLo), {r.right() + 5.0, r.centre().y}, kTickText,
+             HAlign::Left, VAlign::Middle);
+    drawText(cr, "constant", {r.right() + 5.0, r.centre().y + 13.0}, kTickText, HAlign::Left,
+             VAlign::Middle);
+  } else {
+    // Cairo interpolates gradient stops linearly in sRGB, as viridis() does between anchors:
+    // the bar shows exactly the curve's colours.
+    cairo_pattern_t* gradient = cairo_pattern_create_linear(0.0, r.bottom(), 0.0, r.y);
+    for (int k = 0; k <= 8; ++k) {
+      const glm::dvec3 c = viridis(k / 8.0);
+      cairo_pattern_add_color_stop_rgb(gradient, k / 8.0, c.x, c.y, c.z);
+    }
+    cairo_rectangle(cr, r.x, r.y, r.width, r.height);
+    cairo_set_source(cr, gradient);
+    cairo_fill(cr);
+    cairo_pattern_destroy(gradient);
+    const Ticks ticks = niceTicks(data.speedLo, data.speedHi, 8);
+    for (double value : ticks.values) {
+      const double y =
+          r.bottom() - (value - data.speedLo) / (data.speedHi - data.speedLo) * r.height;
+      strokeLine(cr, {r.right(), y}, {r.right() + 4.0, y}, kFrameLine, 1.0);
+      drawText(cr, tickLabel(value, ticks.step), {r.right() + 6.0, y}, kTickText, HAlign::Left,
+               VAlign::Middle);
+    }
+  }
+  cairo_rectangle(cr, r.x + 0.5, r.y + 0.5, r.width - 1.0, r.height - 1.0);
+  setColor(cr, kFrameLine);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+}
+
+// ---- strip charts ----
+
+struct ChartSeries {
+  std::string title;
+  std::string unit;
+  std::function<double(const CurveSample&)> value;  // NaN: no value
+  bool colouredBySpeed = false;
+};
+
+void drawStripChart(cairo_t* cr, const PixelRect& r, const ChartSeries& series,
+                    const PlotData& data, bool timeLabels) {
+  const path::PathSummary& summary = data.input.sampled->summary;
+  const double duration = std::max(summary.durationSeconds, 1e-12);
+  // The range: from 0 to the largest value, or, where a few values spike far above the rest
+  // (the curvature next to a cusp), to twice the 95th percentile, the spikes drawn clipped.
+  std::vector<double> values;
+  for (const CurveSample& s : data.samples)
+    if (const double v = series.value(s); std::isfinite(v)) values.push_back(v);
+  std::sort(values.begin(), values.end());
+  double top = values.empty() ? 1.0 : values.back();
+  bool clipped = false;
+  if (!values.empty()) {
+    const double p95 = values[static_cast<size_t>(0.95 * (values.size() - 1))];
+    if (p95 > 0.0 && top > 10.0 * p95) {
+      top = 2.0 * p95;
+      clipped = true;
+    }
+  }
+  if (!(top > 0.0)) top = 1.0;
+  top *= 1.08;
+
+  drawPanelTitle(cr, r, series.title,
+                 series.unit + (clipped ? fmt::format("; clipped at {:.3g}", top) : ""));
+  auto xOf = [&](double time) { return r.x + time / duration * r.width; };
+  auto yOf = [&](double v) { return r.bottom() - std::min(v, top) / top * r.height; };
+  const Ticks tt = niceTicks(0.0, duration, std::max(2, static_cast<int>(r.width / 90.0)));
+  const Ticks tv = niceTicks(0.0, top, std::max(2, static_cast<int>(r.height / 28.0)));
+  cairo_save(cr);
+  clipTo(cr, r);
+  for (double t : tt.values) strokeLine(cr, {xOf(t), r.y}, {xOf(t), r.bottom()}, kGridLine, 1.0);
+  for (double v : tv.values) strokeLine(cr, {r.x, yOf(v)}, {r.right(), yOf(v)}, kGridLine, 1.0);
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  for (const auto& [first, last] : frameRuns(summary.nearVerticalFrames)) {
+    // A run covers its frames' times, and at least 2 pixels.
+    const double x0 = xOf(frames[static_cast<size_t>(first)].timeSeconds);
+    const double x1 = std::max(xOf(frames[static_cast<size_t>(last)].timeSeconds), x0 + 2.0);
+    cairo_rectangle(cr, x0, r.y, x1 - x0, r.height);
+    setColor(cr, kNearVertical, 0.35);
+    cairo_fill(cr);
+  }
+  for (int f : summary.velocityFallbackFrames) {
+    const double x = xOf(frames[static_cast<size_t>(f)].timeSeconds);
+    strokeLine(cr, {x, r.y}, {x, r.bottom()}, kFallback, 2.0);
+  }
+  cairo_set_line_width(cr, 1.8);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  bool drawing = false;
+  for (size_t k = 0; k < data.samples.size(); ++k) {
+    const CurveSample& s = data.samples[k];
+    const double v = series.value(s);
+    if (!std::isfinite(v)) {
+      drawing = false;
+      continue;
+    }
+    const glm::dvec2 p(xOf(s.timeSeconds), yOf(v));
+    if (series.colouredBySpeed && drawing) {
+      setColor(cr, viridis(data.speedFraction(s.speed)));
+      cairo_line_to(cr, p.x, p.y);
+      cairo_stroke(cr);
+    }
+    if (drawing && !series.colouredBySpeed)
+      cairo_line_to(cr, p.x, p.y);
+    else
+      cairo_move_to(cr, p.x, p.y);
+    drawing = true;
+  }
+  if (!series.colouredBySpeed) {
+    setColor(cr, kInk);
+    cairo_stroke(cr);
+  }
+  cairo_new_path(cr);
+  cairo_restore(cr);
+  for (double v : tv.values)
+    drawText(cr, tickLabel(v, tv.step), {r.x - 6.0, yOf(v)}, kTickText, HAlign::Right,
+             VAlign::Middle);
+  if (timeLabels) {
+    for (double t : tt.values)
+      drawText(cr, tickLabel(t, tt.step), {xOf(t), r.bottom() + 5.0}, kTickText, HAlign::Centre,
+               VAlign::Top);
+    drawText(cr, "time (s)", {r.right(), r.bottom() + 19.0}, TextStyle{11.0, true, kMutedInk},
+             HAlign::Right, VAlign::Top);
+  }
+  drawPanelFrame(cr, r);
+}
+
+// ---- title and legend ----
+
+std::string curveDescription(const path::CameraPath& path) {
+  const path::PathCurve& curve = path.curve;
+  const size_t n = curve.controlPoints().size();
+  switch (curve.type()) {
+    case path::CurveType::Bezier:
+      return fmt::format("Bezier curve, degree {}, {} control points", n - 1, n);
+    case path::CurveType::BSpline:
+      return fmt::format("B-spline, order {}, {} control points", curve.order(), n);
+    case path::CurveType::Nurbs:
+      break;
+  }
+  return fmt::format("NURBS curve, order {}, {} weighted control points", curve.order(), n);
+}
+
+void drawTitle(cairo_t* cr, const PlotData& data) {
+  const PixelRect& r = data.layout.title;
+  const path::CameraPath& path = *data.input.path;
+  const path::PathSummary& s = data.input.sampled->summary;
+  std::string title = data.input.pathFile;
+  if (!data.input.sceneFile.empty()) title += "   in   " + data.input.sceneFile;
+  drawText(cr, title, {r.x, r.y}, TextStyle{18.0, true, kInk}, HAlign::Left, VAlign::Top);
+  std::string timing = fmt::format("{} timing", path::timingName(path.timing));
+  if (path.easing != path::Easing::None)
+    timing += fmt::format(", ease {}", path::easingName(path.easing));
+  drawText(cr,
+           fmt::format("{}  |  length {:.4g} units  |  {:.3g} s at {:g} fps  |  {} frames  |  "
+                       "{}  |  speed {:.3g} ... {:.3g} units/s  |  fov {:g} deg",
+                       curveDescription(path), s.length, s.durationSeconds, s.fps, s.frameCount,
+                       timing, s.minSpeed, s.maxSpeed, path.camera.fovYDegrees),
+           {r.x, r.y + 28.0}, TextStyle{12.0, false, kInk}, HAlign::Left, VAlign::Top);
+}
+
+void drawLegend(cairo_t* cr, const PlotData& data) {
+  const PixelRect& r = data.layout.legend;
+  const path::PathSummary& s = data.input.sampled->summary;
+  struct Entry {
+    std::function<void(glm::dvec2)> glyph;  // drawn in a 22 x 12 box centred at the point
+    std::string text;
+  };
+  std::vector<Entry> entries;
+  entries.push_back({[&](glm::dvec2 c) {
+                       cairo_save(cr);
+                       cairo_set_line_width(cr, kCurveWidth);
+                       cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+                       for (int k = 0; k < 4; ++k) {
+                         setColor(cr, viridis(k / 3.0));
+                         cairo_move_to(cr, c.x - 10.0 + 5.0 * k, c.y);
+                         cairo_line_to(cr, c.x - 5.0 + 5.0 * k, c.y);
+                         cairo_stroke(cr);
+                       }
+                       cairo_restore(cr);
+                     },
+                     "curve, coloured by speed"});
+  entries.push_back({[&](glm::dvec2 c) {
+                       circle(cr, c, 3.5);
+                       setColor(cr, glm::dvec3(1.0));
+                       cairo_fill_preserve(cr);
+                       setColor(cr, kControl);
+                       cairo_set_line_width(cr, 1.1);
+                       cairo_stroke(cr);
+                     },
+                     "control points (area ~ weight)"});
+  if (!data.knots.empty())
+    entries.push_back({[&](glm::dvec2 c) { diamond(cr, c, 4.0, kInk); }, "knots"});
+  entries.push_back({[&](glm::dvec2 c) {
+                       strokeLine(cr, c - glm::dvec2(0.0, 5.0), c + glm::dvec2(0.0, 5.0), kInk,
+                                  1.0);
+                     },
+                     fmt::format("frame ticks every {}", data.tickEvery)});
+  entries.push_back({[&](glm::dvec2 c) {
+                       arrow(cr, c - glm::dvec2(10.0, 0.0), c + glm::dvec2(10.0, 0.0), kGaze, 1.6);
+                     },
+                     fmt::format("gaze every {} frames", data.gazeEvery)});
+  entries.push_back({[&](glm::dvec2 c) {
+                       strokeLine(cr, c + glm::dvec2(0.0, 5.0), c - glm::dvec2(0.0, 4.0), kUp, 1.3);
+                       circle(cr, c - glm::dvec2(0.0, 4.0), 2.0);
+                       setColor(cr, kUp);
+                       cairo_fill(cr);
+                     },
+                     "up"});
+  entries.push_back(
+      {[&](glm::dvec2 c) { ring(cr, c, 5.0, kFallback, 2.0); },
+       fmt::format("vanishing velocity: {} frames", s.velocityFallbackFrames.size())});
+  entries.push_back({[&](glm::dvec2 c) {
+                       strokeLine(cr, c - glm::dvec2(9.0, 0.0), c + glm::dvec2(9.0, 0.0),
+                                  kNearVertical, 8.0, 0.55);
+                     },
+                     fmt::format("near vertical: {} frames", s.nearVerticalFrames.size())});
+  if (!s.gazeJumpFrames.empty())
+    entries.push_back({[&](glm::dvec2 c) { cross(cr, c, 4.5, kGaze, 2.0); },
+                       fmt::format("gaze jumps: {} frames", s.gazeJumpFrames.size())});
+  if (!data.input.objects.empty())
+    entries.push_back({[&](glm::dvec2 c) {
+                         cairo_rectangle(cr, c.x - 9.0, c.y - 5.0, 18.0, 10.0);
+                         setColor(cr, kSceneFill[0]);
+                         cairo_fill(cr);
+                       },
+                       fmt::format("scene: {} objects", data.input.objects.size())});
+
+  // One row; the text shrinks until it fits.
+  double size = 11.0;
+  for (; size > 6.0; size -= 0.5) {
+    double total = 0.0;
+    for (const Entry& e : entries)
+      total += 26.0 + textWidth(cr, e.text, TextStyle{size, false, kInk}) + 16.0;
+    if (total <= r.width) break;
+  }
+  const TextStyle style{size, false, kInk};
+  double x = r.x;
+  const double y = r.centre().y;
+  for (const Entry& e : entries) {
+    e.glyph({x + 11.0, y});
+    drawText(cr, e.text, {x + 26.0, y}, style, HAlign::Left, VAlign::Middle);
+    x += 26.0 + textWidth(cr, e.text, style) + 16.0;
+  }
+}
+
+void checkSize(const std::string& file, const PathPlotOptions& options) {
+  if (options.width < kMinPlotSide || options.height < kMinPlotSide ||
+      options.width > kMaxPlotSide || options.height > kMaxPlotSide)
+    throw Error(SourceLoc{"--size", 0, 0},
+                fmt::format("{}x{} is not a plot size for {}; each side must be from {} to {}",
+                            options.width, options.height, file, kMinPlotSide, kMaxPlotSide));
+}
+
+}  // namespace
+
+int gazeStep(const PathPlotOptions& options, int frameCount) {
+  return options.gazeEvery > 0 ? options.gazeEvery : autoStep(frameCount, 12);
+}
+
+int tickStep(const PathPlotOptions& options, int frameCount) {
+  return options.tickEvery > 0 ? options.tickEvery : autoStep(frameCount, 16);
+}
+
+PathPlotLayout pathPlotLayout(const PathPlotInput& input, const PathPlotOptions& options) {
+  return preparePlot(input, options).layout;
+}
+
+void writePathPlot(const std::string& file, const PathPlotInput& input,
+                   const PathPlotOptions& options) {
+  const PlotFormat format = plotFormatFromPath(file);
+  checkSize(file, options);
+  const PlotData data = preparePlot(input, options);
+  Canvas canvas(format, options.width, options.height, "flypath plot of " + input.pathFile);
+  cairo_t* cr = canvas.context();
+  const bool vector = format != PlotFormat::Png;
+  drawTitle(cr, data);
+  drawLegend(cr, data);
+  for (const OrthoMapping& m : data.layout.ortho) drawOrthoPanel(cr, vector, m, data);
+  drawPerspectivePanel(cr, vector, data);
+  drawColorBar(cr, data);
+  drawStripChart(cr, data.layout.speedChart,
+                 {"speed", "units/s", [](const CurveSample& s) { return s.speed; }, true}, data,
+                 false);
+  drawStripChart(cr, data.layout.curvatureChart,
+                 {"curvature", "1/units (|p' x p''| / |p'|^3)",
+                  [](const CurveSample& s) { return s.curvature; }, false},
+                 data, true);
+  writeFileWhole(file, canvas.finish());
+}
+
+}  // namespace flypath::plot

@@ -1,0 +1,112 @@
+#include "plot/plot_layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
+
+namespace flypath::plot {
+
+namespace {
+
+// Room around each panel's frame for its title (above), tick labels (left, below) and axis
+// names.
+constexpr double kMargin = 16.0;
+constexpr double kPanelTop = 22.0;
+constexpr double kPanelLeft = 54.0;
+constexpr double kPanelBottom = 36.0;
+constexpr double kPanelRight = 10.0;
+constexpr double kTitleHeight = 52.0;
+constexpr double kLegendHeight = 24.0;
+constexpr double kColorBarColumn = 86.0;
+// The views' contents stay this many pixels inside their frames.
+constexpr double kViewPadding = 12.0;
+
+PixelRect panelIn(const PixelRect& cell) {
+  return {cell.x + kPanelLeft, cell.y + kPanelTop, cell.width - kPanelLeft - kPanelRight,
+          cell.height - kPanelTop - kPanelBottom};
+}
+
+}  // namespace
+
+PathPlotLayout layoutPathPlot(int width, int height, const Bounds3& viewBounds, int upAxis) {
+  PathPlotLayout layout;
+  layout.width = width;
+  layout.height = height;
+  layout.viewBounds = viewBounds;
+  layout.upAxis = upAxis;
+  const double w = width;
+  const double h = height;
+  layout.title = {kMargin, kMargin, w - 2.0 * kMargin, kTitleHeight};
+  layout.legend = {kMargin, layout.title.bottom(), w - 2.0 * kMargin, kLegendHeight};
+
+  // Two strip charts at the bottom, a fifth of the height between them.
+  const double stripsHeight = std::clamp(0.2 * h, 140.0, 320.0);
+  const double contentRight = w - kMargin - kColorBarColumn;
+  const double stripsTop = h - kMargin - stripsHeight;
+  const PixelRect strips{kMargin, stripsTop, contentRight - kMargin, stripsHeight};
+  const double stripCell = 0.5 * strips.height;
+  layout.speedChart = panelIn({strips.x, strips.y, strips.width, stripCell});
+  layout.curvatureChart = panelIn({strips.x, strips.y + stripCell, strips.width, stripCell});
+
+  // The 2 x 2 grid of views.
+  const double gridTop = layout.legend.bottom() + 4.0;
+  const double gridBottom = stripsTop - 6.0;
+  const double cellW = 0.5 * (contentRight - kMargin);
+  const double cellH = 0.5 * (gridBottom - gridTop);
+  const PixelRect topPanel = panelIn({kMargin, gridTop, cellW, cellH});
+  const PixelRect perspectivePanel = panelIn({kMargin + cellW, gridTop, cellW, cellH});
+  const PixelRect frontPanel = panelIn({kMargin, gridTop + cellH, cellW, cellH});
+  const PixelRect sidePanel = panelIn({kMargin + cellW, gridTop + cellH, cellW, cellH});
+
+  const std::array<OrthoView, 3> views = {orthoView(OrthoViewKind::Top, upAxis),
+                                          orthoView(OrthoViewKind::Front, upAxis),
+                                          orthoView(OrthoViewKind::Side, upAxis)};
+  const std::array<PixelRect, 3> panels = {topPanel, frontPanel, sidePanel};
+  const glm::dvec3 c = viewBounds.centre();
+  for (int k = 0; k < 3; ++k) {
+    layout.ortho[k].view = views[k];
+    layout.ortho[k].panel = panels[k];
+    layout.ortho[k].pixelsPerUnit = fitPixelsPerUnit(views[k], panels[k], viewBounds, kViewPadding);
+    layout.ortho[k].worldCentre = {c[views[k].horizontalAxis], c[views[k].verticalAxis]};
+  }
+  layout.perspective = fitPerspective(viewBounds, upAxis, perspectivePanel);
+
+  layout.colorBar = {contentRight + 14.0, topPanel.y, 16.0, frontPanel.bottom() - topPanel.y};
+  return layout;
+}
+
+Bounds3 plotViewBounds(const Bounds3& pathBounds, const std::vector<Bounds3>& objectBounds) {
+  Bounds3 padded = pathBounds;
+  if (padded.empty()) padded.add(glm::dvec3(0.0));
+  const glm::dvec3 extent = padded.extent();
+  double largest = std::max({extent.x, extent.y, extent.z});
+  if (!(largest > 0.0)) largest = 1.0;  // a single point
+  for (int axis = 0; axis < 3; ++axis) {
+    const double minimum = 0.05 * largest;
+    if (extent[axis] < minimum) {
+      const double grow = 0.5 * (minimum - extent[axis]);
+      padded.lo[axis] -= grow;
+      padded.hi[axis] += grow;
+    }
+  }
+  padded.lo -= glm::dvec3(0.06 * largest);
+  padded.hi += glm::dvec3(0.06 * largest);
+
+  Bounds3 limit = padded;
+  limit.lo -= glm::dvec3(largest);
+  limit.hi += glm::dvec3(largest);
+  Bounds3 view = padded;
+  for (const Bounds3& object : objectBounds) {
+    if (object.empty()) continue;
+    const glm::dvec3 e = object.extent();
+    if (std::max({e.x, e.y, e.z}) > 3.0 * largest) continue;  // a ground plane, a sky dome
+    Bounds3 clipped;
+    clipped.lo = glm::max(object.lo, limit.lo);
+    clipped.hi = glm::min(object.hi, limit.hi);
+    view.add(clipped);  // empty (ignored) when the object lies wholly outside the limit
+  }
+  return view;
+}
+
+}  // namespace flypath::plot
