@@ -10,15 +10,16 @@ namespace flypath::plot {
 
 namespace {
 
-constexpr std::array<std::array<int, 3>, 9> kViridis = {{{68, 1, 84},
-                                                         {72, 40, 120},
-                                                         {62, 73, 137},
-                                                         {49, 104, 142},
-                                                         {38, 130, 142},
-                                                         {31, 158, 137},
-                                                         {53, 183, 121},
-                                                         {110, 206, 88},
-                                                         {253, 231, 37}}};
+// matplotlib's 256-entry table at k/8.
+constexpr std::array<std::array<int, 3>, 9> kViridis = {{{0x44, 0x01, 0x54},
+                                                         {0x47, 0x2d, 0x7b},
+                                                         {0x3b, 0x52, 0x8b},
+                                                         {0x2c, 0x72, 0x8e},
+                                                         {0x21, 0x91, 0x8c},
+                                                         {0x28, 0xae, 0x80},
+                                                         {0x5e, 0xc9, 0x62},
+                                                         {0xad, 0xdc, 0x30},
+                                                         {0xfd, 0xe7, 0x25}}};
 
 glm::dvec3 anchor(int k) {
   return glm::dvec3(kViridis[k][0], kViridis[k][1], kViridis[k][2]) / 255.0;

@@ -9,8 +9,8 @@
 namespace flypath::plot {
 
 // sRGB in [0, 1] for x in [0, 1] (clamped; NaN gives the colour of 0): piecewise linear
-// through viridis at x = 0, 1/8, ..., 1 (#440154, #482878, #3e4989, #31688e, #26828e,
-// #1f9e89, #35b779, #6ece58, #fde725).
+// through matplotlib's viridis at x = 0, 1/8, ..., 1 (#440154, #472d7b, #3b528b, #2c728e,
+// #21918c, #28ae80, #5ec962, #addc30, #fde725).
 glm::dvec3 viridis(double x);
 
 // The smallest distance, in 8-bit sRGB units (0 ... 255 per channel, Euclidean), from

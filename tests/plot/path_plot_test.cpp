@@ -1,0 +1,255 @@
+#include "plot/path_plot.h"
+
+#include <cmath>
+#include <expat.h>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "plot/colormap.h"
+#include "plot/plot_samples.h"
+#include "plot_test_support.h"
+
+namespace flypath::plot {
+namespace {
+
+using testing::Picture;
+using testing::TempFolder;
+
+// A plot of the bend (a flat quadratic Bezier in z = 0) with the camera easing in and out, so
+// the speed runs over the whole colour scale; glyphs and ticks only at frame 0.
+struct BendPlot {
+  path::CameraPath path = testing::makePath(testing::bendCurve(), 49, path::Easing::InOut);
+  path::SampledPath sampled = path::samplePath(path);
+  PathPlotInput input;
+  PathPlotOptions options;
+
+  BendPlot() {
+    input.pathFile = "bend.yaml";
+    input.path = &path;
+    input.sampled = &sampled;
+    options.width = 1200;
+    options.height = 900;
+    options.gazeEvery = 1000;
+    options.tickEvery = 1000;
+  }
+};
+
+// Distance from p to the polyline.
+double distanceToPolyline(glm::dvec2 p, const std::vector<glm::dvec2>& line) {
+  double best = 1e300;
+  for (size_t k = 1; k < line.size(); ++k) {
+    const glm::dvec2 a = line[k - 1], ab = line[k] - a;
+    const double len2 = glm::dot(ab, ab);
+    const double f = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, glm::length(p - (a + f * ab)));
+  }
+  return best;
+}
+
+TEST(PathPlot, PngHasTheRequestedSize) {
+  BendPlot plot;
+  TempFolder folder;
+  writePathPlot(folder.file("bend.png"), plot.input, plot.options);
+  const Picture picture = testing::readPicture(folder.file("bend.png"));
+  EXPECT_EQ(picture.width, 1200);
+  EXPECT_EQ(picture.height, 900);
+  EXPECT_GE(picture.channels, 3);
+  EXPECT_EQ(folder.entries(), std::vector<std::string>{"bend.png"}) << "no temporary file left";
+}
+
+// The test the issue names: curve-coloured pixels where the projection puts the curve, and
+// nowhere else in the orthographic views.
+TEST(PathPlot, CurveColouredPixelsExactlyWhereTheProjectionPutsTheCurve) {
+  BendPlot plot;
+  TempFolder folder;
+  writePathPlot(folder.file("bend.png"), plot.input, plot.options);
+  const Picture picture = testing::readPicture(folder.file("bend.png"));
+  ASSERT_EQ(picture.width, 1200);
+  const PathPlotLayout layout = pathPlotLayout(plot.input, plot.options);
+
+  auto nearestCurveColour = [&](glm::dvec2 p) {
+    double best = 1e300;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        best = std::min(best, distanceToViridis(picture.rgb(int(std::floor(p.x)) + dx,
+                                                            int(std::floor(p.y)) + dy)));
+    return best;
+  };
+  for (const OrthoMapping& m : layout.ortho) {
+    // The curve, by the Bernstein form, projected by the panel's mapping.
+    std::vector<glm::dvec2> line;
+    for (int k = 0; k <= 400; ++k) line.push_back(m.toPixel(testing::bendPoint(k / 400.0)));
+    const glm::dvec2 start = line.front(), end = line.back();
+    int checked = 0;
+    for (int k = 20; k <= 380; k += 4) {  // away from the start and end markers
+      const glm::dvec2 at = line[size_t(k)];
+      if (glm::length(at - start) < 14.0 || glm::length(at - end) < 14.0) continue;
+      EXPECT_LT(nearestCurveColour(line[size_t(k)]), 6.0)
+          << m.view.name << ": no curve colour at t = " << k / 400.0 << ", pixel "
+          << line[size_t(k)].x << ", " << line[size_t(k)].y;
+      ++checked;
+    }
+    EXPECT_GT(checked, 60);
+    // Nowhere else: every pixel of the panel farther than 3 pixels from the curve and away
+    // from the start and end markers (with frame 0's tick, gaze arrow and up glyph) is of
+    // some other colour.
+    int strays = 0, looked = 0;
+    for (int y = int(m.panel.y) + 1; y < int(m.panel.bottom()) - 1; ++y) {
+      for (int x = int(m.panel.x) + 1; x < int(m.panel.right()) - 1; ++x) {
+        const glm::dvec2 c(x + 0.5, y + 0.5);
+        if (glm::length(c - start) < 40.0 || glm::length(c - end) < 40.0) continue;
+        if (distanceToPolyline(c, line) <= 3.0) continue;
+        ++looked;
+        if (distanceToViridis(picture.rgb(x, y)) < 6.0) ++strays;
+      }
+    }
+    EXPECT_GT(looked, 10000) << m.view.name;
+    EXPECT_EQ(strays, 0) << m.view.name << ": curve-coloured pixels away from the curve";
+  }
+}
+
+TEST(PathPlot, SceneObjectsAppearBehindThePath) {
+  BendPlot plot;
+  // A square slab under the bend's inside, x and y from 4.3 to 6.7, z from -1 to 0.
+  geometry::TriangleMesh slab;
+  slab.positions = {{4.3, 4.3, -1.0}, {6.7, 4.3, -1.0}, {6.7, 6.7, -1.0}, {4.3, 6.7, -1.0}};
+  slab.triangles = {{0, 1, 2}, {0, 2, 3}};
+  TempFolder folder;
+  writePathPlot(folder.file("empty.png"), plot.input, plot.options);
+  plot.input.objects.push_back({"slab", &slab});
+  writePathPlot(folder.file("slab.png"), plot.input, plot.options);
+  const Picture empty = testing::readPicture(folder.file("empty.png"));
+  const Picture withSlab = testing::readPicture(folder.file("slab.png"));
+  const OrthoMapping& top = pathPlotLayout(plot.input, plot.options).ortho[0];
+  // Just inside the slab's corner (off the grid lines at whole units) it is grey, and white
+  // without it; outside the slab the pictures agree.
+  const glm::dvec2 inside = top.toPixel({4.45, 4.45, 0.0});
+  const glm::dvec2 outside = top.toPixel({4.0, 4.15, 0.0});
+  const glm::dvec3 before = empty.rgb(int(inside.x), int(inside.y));
+  const glm::dvec3 after = withSlab.rgb(int(inside.x), int(inside.y));
+  EXPECT_EQ(before, glm::dvec3(255.0));
+  EXPECT_LT(after.x, 240.0);
+  EXPECT_GT(after.x, 180.0);
+  EXPECT_NEAR(after.x, after.y, 8.0) << "a neutral grey";
+  EXPECT_EQ(empty.rgb(int(outside.x), int(outside.y)),
+            withSlab.rgb(int(outside.x), int(outside.y)));
+}
+
+struct XmlCheck {
+  int depth = 0;
+  std::string root;
+  std::string width, height;
+};
+
+TEST(PathPlot, SvgIsWellFormedXmlOfTheRequestedSize) {
+  BendPlot plot;
+  plot.options.width = 1000;
+  plot.options.height = 800;
+  TempFolder folder;
+  writePathPlot(folder.file("bend.svg"), plot.input, plot.options);
+  const std::string svg = testing::readBytes(folder.file("bend.svg"));
+  XML_Parser parser = XML_ParserCreate(nullptr);
+  XmlCheck check;
+  XML_SetUserData(parser, &check);
+  XML_SetElementHandler(
+      parser,
+      [](void* data, const XML_Char* name, const XML_Char** attributes) {
+        auto* c = static_cast<XmlCheck*>(data);
+        if (c->depth++ == 0) {
+          c->root = name;
+          for (int k = 0; attributes[k]; k += 2) {
+            if (std::string(attributes[k]) == "width") c->width = attributes[k + 1];
+            if (std::string(attributes[k]) == "height") c->height = attributes[k + 1];
+          }
+        }
+      },
+      [](void* data, const XML_Char*) { --static_cast<XmlCheck*>(data)->depth; });
+  const XML_Status status = XML_Parse(parser, svg.data(), int(svg.size()), XML_TRUE);
+  EXPECT_EQ(status, XML_STATUS_OK) << XML_ErrorString(XML_GetErrorCode(parser)) << " at line "
+                                   << XML_GetCurrentLineNumber(parser);
+  XML_ParserFree(parser);
+  EXPECT_EQ(check.root, "svg");
+  EXPECT_EQ(check.width, "1000px");
+  EXPECT_EQ(check.height, "800px");
+}
+
+TEST(PathPlot, PdfIsACompleteDocumentOfTheRequestedSize) {
+  BendPlot plot;
+  plot.options.width = 1000;
+  plot.options.height = 800;
+  TempFolder folder;
+  writePathPlot(folder.file("bend.pdf"), plot.input, plot.options);
+  const std::string pdf = testing::readBytes(folder.file("bend.pdf"));
+  ASSERT_GT(pdf.size(), 1000u);
+  EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
+  EXPECT_NE(pdf.find("%%EOF", pdf.size() - 8), std::string::npos) << "the trailer ends it";
+  EXPECT_NE(pdf.find("/MediaBox [ 0 0 1000 800 ]"), std::string::npos);
+}
+
+TEST(PathPlot, BadOutputsAreClearErrorsAndWriteNothing) {
+  BendPlot plot;
+  TempFolder folder;
+  try {
+    writePathPlot(folder.file("bend.jpg"), plot.input, plot.options);
+    FAIL() << "a .jpg plot was written";
+  } catch (const IoError&) {
+    FAIL() << "an unknown extension is bad input, not a failure of the environment";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.diagnostics().at(0).toString(),
+              folder.file("bend.jpg") +
+                  ": error: unknown extension '.jpg'; a plot is written as .png, .svg or .pdf");
+  }
+  try {
+    writePathPlot(folder.file("missing/bend.png"), plot.input, plot.options);
+    FAIL() << "a plot was written into a missing folder";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+  }
+  plot.options.width = 100;
+  EXPECT_THROW(writePathPlot(folder.file("small.png"), plot.input, plot.options), Error);
+  EXPECT_TRUE(folder.entries().empty()) << "nothing, not even a temporary file, is left";
+}
+
+TEST(PathPlot, AStraightPathOfConstantSpeedDrawsInOneColour) {
+  // Arc-length timing without easing: one speed, the middle of the scale, and the bar says
+  // "constant". The curve pixels are all that one colour.
+  path::CameraPath p = testing::makePath(
+      path::PathCurve(spline::BezierCurve{{{0.0, 0.0, 0.0}, {5.0, 1.0, 0.5}, {10.0, 2.0, 1.0}}}));
+  const path::SampledPath sampled = path::samplePath(p);
+  PathPlotInput input;
+  input.pathFile = "line.yaml";
+  input.path = &p;
+  input.sampled = &sampled;
+  PathPlotOptions options;
+  options.width = 900;
+  options.height = 700;
+  options.gazeEvery = 1000;  // gaze arrows lie along the curve and would hide it
+  TempFolder folder;
+  writePathPlot(folder.file("line.png"), input, options);
+  const Picture picture = testing::readPicture(folder.file("line.png"));
+  const OrthoMapping& top = pathPlotLayout(input, options).ortho[0];
+  const glm::dvec3 expected = viridis(0.5) * 255.0;
+  const glm::dvec2 q = top.toPixel({5.0, 1.0, 0.5});
+  EXPECT_LT(glm::length(picture.rgb(int(q.x), int(q.y)) - expected), 3.0)
+      << picture.rgb(int(q.x), int(q.y)).x << " " << picture.rgb(int(q.x), int(q.y)).y << " "
+      << picture.rgb(int(q.x), int(q.y)).z << " at " << q.x << ", " << q.y;
+}
+
+TEST(PathPlot, AutomaticStepsGiveAboutTheTargetCounts) {
+  PathPlotOptions options;
+  EXPECT_EQ(gazeStep(options, 145), 20);  // 144 / 12 = 12 -> 20
+  EXPECT_EQ(tickStep(options, 145), 10);  // 144 / 16 = 9 -> 10
+  EXPECT_EQ(gazeStep(options, 5), 1);
+  options.gazeEvery = 7;
+  options.tickEvery = 3;
+  EXPECT_EQ(gazeStep(options, 145), 7);
+  EXPECT_EQ(tickStep(options, 145), 3);
+}
+
+}  // namespace
+}  // namespace flypath::plot
