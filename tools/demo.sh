@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds flypath, and runs the main job: renders a short flythrough
-# of the bundled scene along the bundled path (every second frame at 640x360, about a minute
-# on 2 cores), after validating the path and writing its per-frame cameras.
+# of the bundled scene along the bundled path (every second frame at 640x360, about half a
+# minute on 2 cores), after validating the path and writing its per-frame cameras; then
+# writes the path's plot and a contact sheet beside the frames, and an MP4 where ffmpeg is
+# installed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${FLYPATH_BUILD_DIR:-$root/build}
@@ -16,12 +18,18 @@ mkdir -p "$out/frames"
 "$flypath" sample "$path" -o "$out/flythrough.csv"
 "$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-144x2 --spp 8 \
   --overwrite
+"$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-plot.png"
+"$flypath" preview "$scene" "$path" -o "$out/flythrough-sheet.png"
 echo
 echo "demo: written to $out:"
 echo "  frames/frame_0000.png ... frame_0144.png  every second frame of the flythrough"
 echo "  flythrough.csv  per-frame cameras (frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed)"
+echo "  flythrough-plot.png   the path: views, speed, gaze, frustums, scene, speed and curvature charts"
+echo "  flythrough-sheet.png  contact sheet: 12 evenly spaced frames, fast preview renders"
 if command -v ffmpeg >/dev/null 2>&1; then
   ffmpeg -loglevel error -y -framerate 12 -pattern_type glob -i "$out/frames/frame_*.png" \
     -pix_fmt yuv420p "$out/flythrough.mp4"
   echo "  flythrough.mp4  the frames as a video (12 fps: every second frame of 24 fps)"
+else
+  echo "  (no flythrough.mp4: ffmpeg is not installed; apt-get install ffmpeg to get one)"
 fi

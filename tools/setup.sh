@@ -13,8 +13,8 @@ jobs=${FLYPATH_JOBS:-$(nproc)}
 packages=(
   cmake g++ make pkg-config
   libglm-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  libembree-dev libtbb-dev libopenimageio-dev libassimp-dev libcairo2-dev
-  libgtest-dev libbenchmark-dev
+  libembree-dev libtbb-dev libopenimageio-dev libassimp-dev libcairo2-dev fonts-dejavu-core
+  libgtest-dev libbenchmark-dev libexpat1-dev
 )
 
 missing=()
