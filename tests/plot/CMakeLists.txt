@@ -1,7 +1,15 @@
-if (FLYPATH_BUILD_TESTS)
-#The tests read pictures back independently of the module : PNG through OpenImageIO
-#(PkgConfig::OpenImageIO, from src / image), SVG through expat(well - formed XML).
-find_package(EXPAT REQUIRED) flypath_add_test(
-    plot_test SOURCES colormap_test.cpp contact_sheet_test.cpp nice_ticks_test.cpp path_plot_test
-        .cpp plot_layout_test.cpp plot_samples_test.cpp projection_test.cpp LIBS flypath_plot
-            PkgConfig::OpenImageIO EXPAT::EXPAT flypath_glm) endif()
+if(FLYPATH_BUILD_TESTS)
+  # The tests read pictures back independently of the module: PNG through OpenImageIO
+  # (PkgConfig::OpenImageIO, from src/image), SVG through expat (well-formed XML).
+  find_package(EXPAT REQUIRED)
+  flypath_add_test(plot_test
+    SOURCES
+      colormap_test.cpp
+      contact_sheet_test.cpp
+      nice_ticks_test.cpp
+      path_plot_test.cpp
+      plot_layout_test.cpp
+      plot_samples_test.cpp
+      projection_test.cpp
+    LIBS flypath_plot PkgConfig::OpenImageIO EXPAT::EXPAT flypath_glm)
+endif()
