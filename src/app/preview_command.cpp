@@ -18,6 +18,7 @@
 #include "plot/canvas.h"
 #include "plot/contact_sheet.h"
 #include "render/renderer.h"
+#include "sequence/frame_list.h"
 
 namespace flypath::app {
 
@@ -36,25 +37,8 @@ struct PreviewCommandOptions {
   bool quiet = false;
 };
 
-// The largest contact sheet side, in tiles' pixels: enough for 64 columns of 256.
+// The largest contact sheet, in pixels each way (Cairo draws images up to 32767).
 constexpr int kMaxSheetSide = 16384;
-
-}  // namespace
-
-std::vector<int> previewFrames(int frameCount, int count) {
-  std::vector<int> frames;
-  if (count >= frameCount) {
-    for (int f = 0; f < frameCount; ++f) frames.push_back(f);
-  } else if (count == 1) {
-    frames.push_back((frameCount - 1) / 2);
-  } else {
-    for (int i = 0; i < count; ++i)
-      frames.push_back(static_cast<int>(std::lround(double(i) * (frameCount - 1) / (count - 1))));
-  }
-  return frames;
-}
-
-namespace {
 
 void runPreview(const PreviewCommandOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -63,7 +47,8 @@ void runPreview(const PreviewCommandOptions& options) {
   const auto [width, height] = parseImageSize(options.size, "--size", parse::kMaxImageSide);
   const path::CameraPath path = parse::loadCameraPath(options.pathFile);
   const path::SampledPath sampled = path::samplePath(path);
-  const std::vector<int> frames = previewFrames(sampled.summary.frameCount, options.count);
+  const std::vector<int> frames =
+      sequence::evenlySpacedFrames(sampled.summary.frameCount, options.count);
   const plot::ContactSheetLayout layout =
       plot::contactSheetLayout(static_cast<int>(frames.size()), width, height, options.columns);
   if (layout.width > kMaxSheetSide || layout.height > kMaxSheetSide)

@@ -1,6 +1,7 @@
 #include "sequence/frame_list.h"
 
 #include <charconv>
+#include <cmath>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -169,6 +170,18 @@ std::vector<int> parseFrameList(std::string_view text, int frameCount, const Sou
 std::vector<int> allFrames(int frameCount) {
   std::vector<int> frames(static_cast<size_t>(frameCount > 0 ? frameCount : 0));
   std::iota(frames.begin(), frames.end(), 0);
+  return frames;
+}
+
+std::vector<int> evenlySpacedFrames(int frameCount, int count) {
+  if (count >= frameCount) return allFrames(frameCount);
+  if (count <= 1) return {(frameCount - 1) / 2};
+  std::vector<int> frames;
+  // Consecutive picks differ by (frameCount-1)/(count-1) > 1 before rounding, so rounding
+  // keeps them distinct.
+  for (int i = 0; i < count; ++i)
+    frames.push_back(
+        static_cast<int>(std::lround(static_cast<double>(i) * (frameCount - 1) / (count - 1))));
   return frames;
 }
 

@@ -23,4 +23,10 @@ std::vector<int> parseFrameList(std::string_view text, int frameCount,
 // Every frame of a path: 0 ... frameCount-1 (the default when --frames is not given).
 std::vector<int> allFrames(int frameCount);
 
+// `count` (>= 1) frames evenly spaced over 0 ... frameCount-1, for a contact sheet: all
+// frames if count >= frameCount, else round(i (frameCount-1) / (count-1)) for i = 0 ...
+// count-1 (the first and the last frame among them, ascending and distinct), or the middle
+// frame (frameCount-1) / 2 for a count of 1.
+std::vector<int> evenlySpacedFrames(int frameCount, int count);
+
 }  // namespace flypath::sequence

@@ -1,5 +1,6 @@
 #include "sequence/frame_list.h"
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <string>
@@ -166,6 +167,32 @@ TEST(ParseFrameList, LocationIsTheCallersOption) {
 TEST(AllFrames, IsZeroToCountMinusOne) {
   EXPECT_EQ(allFrames(4), (std::vector<int>{0, 1, 2, 3}));
   EXPECT_TRUE(allFrames(0).empty());
+}
+
+TEST(EvenlySpacedFrames, FirstAndLastAmongThemEvenlyBetween) {
+  EXPECT_EQ(evenlySpacedFrames(145, 12),
+            (std::vector<int>{0, 13, 26, 39, 52, 65, 79, 92, 105, 118, 131, 144}));
+  EXPECT_EQ(evenlySpacedFrames(11, 3), (std::vector<int>{0, 5, 10}));
+  EXPECT_EQ(evenlySpacedFrames(10, 2), (std::vector<int>{0, 9}));
+  EXPECT_EQ(evenlySpacedFrames(10, 1), (std::vector<int>{4}));
+  EXPECT_EQ(evenlySpacedFrames(4, 12), (std::vector<int>{0, 1, 2, 3})) << "all, not repeats";
+  // Distinct and ascending, and the gaps differ by at most one, for every count below the
+  // frame count.
+  for (int frames = 2; frames < 60; ++frames) {
+    for (int count = 2; count < frames; ++count) {
+      const std::vector<int> picked = evenlySpacedFrames(frames, count);
+      ASSERT_EQ(picked.size(), size_t(count));
+      EXPECT_EQ(picked.front(), 0);
+      EXPECT_EQ(picked.back(), frames - 1);
+      int smallest = frames, largest = 0;
+      for (size_t k = 1; k < picked.size(); ++k) {
+        smallest = std::min(smallest, picked[k] - picked[k - 1]);
+        largest = std::max(largest, picked[k] - picked[k - 1]);
+      }
+      EXPECT_GE(smallest, 1) << frames << " frames, count " << count;
+      EXPECT_LE(largest - smallest, 1) << frames << " frames, count " << count;
+    }
+  }
 }
 
 }  // namespace
