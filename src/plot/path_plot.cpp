@@ -375,40 +375,48 @@ void drawNearVerticalStretches(cairo_t* cr, const Project& project, const PlotDa
   cairo_restore(cr);
 }
 
-// The curve, segment by segment in the colour of its speed; runs of one 8-bit colour are
-// stroked as one path.
-void drawCurve(cairo_t* cr, const Project& project, const PlotData& data) {
+// A polyline through the samples' pixels (nothing: a gap), each segment in the colour of its
+// speed; runs of one 8-bit colour are stroked as one path, so the line is as solid as a
+// single stroke however short its segments.
+void strokeBySpeed(cairo_t* cr, const std::vector<std::optional<glm::dvec2>>& pixels,
+                   const PlotData& data, double width) {
   cairo_save(cr);
-  cairo_set_line_width(cr, kCurveWidth);
+  cairo_set_line_width(cr, width);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   int currentCode = -1;
-  std::optional<glm::dvec2> previous;
   auto flush = [&] {
     if (currentCode >= 0) {
       setColor(cr, viridis(currentCode / 255.0));
       cairo_stroke(cr);
     }
+    currentCode = -1;
   };
-  for (size_t k = 0; k < data.samples.size(); ++k) {
-    const auto q = project(data.samples[k].position);
-    if (q && previous) {
-      const double mid = 0.5 * (data.samples[k - 1].speed + data.samples[k].speed);
-      const int code = static_cast<int>(std::lround(255.0 * data.speedFraction(mid)));
-      if (code != currentCode) {
-        flush();
-        currentCode = code;
-        cairo_move_to(cr, previous->x, previous->y);
-      }
-      cairo_line_to(cr, q->x, q->y);
-    } else if (!q) {
+  for (size_t k = 1; k < pixels.size(); ++k) {
+    const auto& a = pixels[k - 1];
+    const auto& b = pixels[k];
+    if (!a || !b) {
       flush();
-      currentCode = -1;
+      continue;
     }
-    previous = q;
+    const double mid = 0.5 * (data.samples[k - 1].speed + data.samples[k].speed);
+    const int code = static_cast<int>(std::lround(255.0 * data.speedFraction(mid)));
+    if (code != currentCode) {
+      flush();
+      currentCode = code;
+      cairo_move_to(cr, a->x, a->y);
+    }
+    cairo_line_to(cr, b->x, b->y);
   }
   flush();
   cairo_restore(cr);
+}
+
+void drawCurve(cairo_t* cr, const Project& project, const PlotData& data) {
+  std::vector<std::optional<glm::dvec2>> pixels;
+  pixels.reserve(data.samples.size());
+  for (const CurveSample& s : data.samples) pixels.push_back(project(s.position));
+  strokeBySpeed(cr, pixels, data, kCurveWidth);
 }
 
 // The tangent direction of the projected curve at frame f, from its neighbours; nothing where
@@ -808,30 +816,31 @@ void drawStripChart(cairo_t* cr, const PixelRect& r, const ChartSeries& series,
     const double x = xOf(frames[static_cast<size_t>(f)].timeSeconds);
     strokeLine(cr, {x, r.y}, {x, r.bottom()}, kFallback, 2.0);
   }
-  cairo_set_line_width(cr, 1.8);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  bool drawing = false;
-  for (size_t k = 0; k < data.samples.size(); ++k) {
-    const CurveSample& s = data.samples[k];
-    const double v = series.value(s);
-    if (!std::isfinite(v)) {
-      drawing = false;
-      continue;
+  if (series.colouredBySpeed) {
+    std::vector<std::optional<glm::dvec2>> pixels;
+    for (const CurveSample& s : data.samples) {
+      const double v = series.value(s);
+      pixels.push_back(std::isfinite(v) ? std::optional(glm::dvec2(xOf(s.timeSeconds), yOf(v)))
+                                        : std::nullopt);
     }
-    const glm::dvec2 p(xOf(s.timeSeconds), yOf(v));
-    if (series.colouredBySpeed && drawing) {
-      setColor(cr, viridis(data.speedFraction(s.speed)));
-      cairo_line_to(cr, p.x, p.y);
-      cairo_stroke(cr);
+    strokeBySpeed(cr, pixels, data, 2.0);
+  } else {
+    bool drawing = false;
+    for (const CurveSample& s : data.samples) {
+      const double v = series.value(s);
+      if (!std::isfinite(v)) {
+        drawing = false;
+        continue;
+      }
+      if (drawing)
+        cairo_line_to(cr, xOf(s.timeSeconds), yOf(v));
+      else
+        cairo_move_to(cr, xOf(s.timeSeconds), yOf(v));
+      drawing = true;
     }
-    if (drawing && !series.colouredBySpeed)
-      cairo_line_to(cr, p.x, p.y);
-    else
-      cairo_move_to(cr, p.x, p.y);
-    drawing = true;
-  }
-  if (!series.colouredBySpeed) {
     setColor(cr, kInk);
+    cairo_set_line_width(cr, 1.8);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_stroke(cr);
   }
   cairo_new_path(cr);

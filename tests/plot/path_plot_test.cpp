@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -249,6 +250,111 @@ TEST(PathPlot, AutomaticStepsGiveAboutTheTargetCounts) {
   options.tickEvery = 3;
   EXPECT_EQ(gazeStep(options, 145), 7);
   EXPECT_EQ(tickStep(options, 145), 3);
+}
+
+// Pixels of `picture` inside `r` within `tolerance` of `rgb255` (and, if given, within
+// `radius` pixels of `around`).
+int countColour(const Picture& picture, const PixelRect& r, glm::dvec3 rgb255, double tolerance,
+                std::optional<glm::dvec2> around = std::nullopt, double radius = 0.0) {
+  int count = 0;
+  for (int y = int(r.y); y < int(r.bottom()); ++y)
+    for (int x = int(r.x); x < int(r.right()); ++x) {
+      if (around && glm::length(glm::dvec2(x + 0.5, y + 0.5) - *around) > radius) continue;
+      if (glm::length(picture.rgb(x, y) - rgb255) <= tolerance) ++count;
+    }
+  return count;
+}
+
+const glm::dvec3 kOrange(255, 128, 13);
+const glm::dvec3 kPinkBand(240, 181, 221);   // kNearVertical at 55% over white
+const glm::dvec3 kPinkShade(245, 208, 234);  // at 35%, in the charts
+const glm::dvec3 kBrown(140, 87, 74);
+
+TEST(PathPlot, VanishingVelocityFramesAreRingedInOrange) {
+  // P0 = P1: the velocity vanishes at the start, frame 0's gaze is the limit direction.
+  path::CameraPath p = testing::makePath(path::PathCurve(spline::BezierCurve{
+      {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {10.0, 0.0, 0.0}, {10.0, 10.0, 0.0}}}));
+  const path::SampledPath sampled = path::samplePath(p);
+  ASSERT_EQ(sampled.summary.velocityFallbackFrames, std::vector<int>{0});
+  PathPlotInput input;
+  input.pathFile = "cusp.yaml";
+  input.path = &p;
+  input.sampled = &sampled;
+  PathPlotOptions options;
+  options.width = 1000;
+  options.height = 800;
+  TempFolder folder;
+  writePathPlot(folder.file("cusp.png"), input, options);
+  const Picture picture = testing::readPicture(folder.file("cusp.png"));
+  const OrthoMapping& top = pathPlotLayout(input, options).ortho[0];
+  const glm::dvec2 at = top.toPixel(sampled.frames[0].position);
+  EXPECT_GT(countColour(picture, top.panel, kOrange, 40.0, at, 9.0), 20);
+  EXPECT_EQ(countColour(picture, top.panel, kOrange, 40.0),
+            countColour(picture, top.panel, kOrange, 40.0, at, 9.0))
+      << "orange only at the fallback frame";
+
+  // The bend has no such frame: no orange anywhere in its views.
+  BendPlot bend;
+  writePathPlot(folder.file("bend.png"), bend.input, bend.options);
+  const Picture plain = testing::readPicture(folder.file("bend.png"));
+  for (const OrthoMapping& m : pathPlotLayout(bend.input, bend.options).ortho)
+    EXPECT_EQ(countColour(plain, m.panel, kOrange, 40.0), 0) << m.view.name;
+}
+
+TEST(PathPlot, NearVerticalStretchesAreUnderlaidInPinkInViewsAndCharts) {
+  // Straight up: every frame looks (nearly) along the world's up.
+  path::CameraPath p = testing::makePath(
+      path::PathCurve(spline::BezierCurve{{{0.0, 0.0, 0.0}, {0.5, 0.0, 5.0}, {0.0, 0.0, 10.0}}}));
+  const path::SampledPath sampled = path::samplePath(p);
+  ASSERT_GT(sampled.summary.nearVerticalFrames.size(), 10u);
+  PathPlotInput input;
+  input.pathFile = "up.yaml";
+  input.path = &p;
+  input.sampled = &sampled;
+  PathPlotOptions options;
+  options.width = 1000;
+  options.height = 800;
+  TempFolder folder;
+  writePathPlot(folder.file("up.png"), input, options);
+  const Picture picture = testing::readPicture(folder.file("up.png"));
+  const PathPlotLayout layout = pathPlotLayout(input, options);
+  EXPECT_GT(countColour(picture, layout.ortho[1].panel, kPinkBand, 14.0), 100) << "front view";
+  EXPECT_GT(countColour(picture, layout.speedChart, kPinkShade, 14.0), 100) << "speed chart";
+
+  BendPlot bend;
+  writePathPlot(folder.file("bend.png"), bend.input, bend.options);
+  const Picture plain = testing::readPicture(folder.file("bend.png"));
+  const PathPlotLayout plainLayout = pathPlotLayout(bend.input, bend.options);
+  EXPECT_EQ(countColour(plain, plainLayout.ortho[1].panel, kPinkBand, 14.0), 0);
+  EXPECT_EQ(countColour(plain, plainLayout.speedChart, kPinkShade, 14.0), 0);
+}
+
+TEST(PathPlot, TheLookAtPointIsMarked) {
+  BendPlot plot;
+  plot.path.camera.lookAt = glm::dvec3(3.0, 6.0, 0.0);
+  plot.sampled = path::samplePath(plot.path);
+  TempFolder folder;
+  writePathPlot(folder.file("look.png"), plot.input, plot.options);
+  const Picture picture = testing::readPicture(folder.file("look.png"));
+  for (const OrthoMapping& m : pathPlotLayout(plot.input, plot.options).ortho)
+    EXPECT_GT(countColour(picture, m.panel, kBrown, 30.0, m.toPixel({3.0, 6.0, 0.0}), 11.0), 20)
+        << m.view.name;
+}
+
+TEST(PathPlot, StripChartsDrawSpeedInCurveColoursAndCurvatureInInk) {
+  BendPlot plot;
+  TempFolder folder;
+  writePathPlot(folder.file("bend.png"), plot.input, plot.options);
+  const Picture picture = testing::readPicture(folder.file("bend.png"));
+  const PathPlotLayout layout = pathPlotLayout(plot.input, plot.options);
+  int speedPixels = 0;
+  const PixelRect& s = layout.speedChart;
+  for (int y = int(s.y); y < int(s.bottom()); ++y)
+    for (int x = int(s.x); x < int(s.right()); ++x)
+      if (distanceToViridis(picture.rgb(x, y)) < 6.0) ++speedPixels;
+  // A line across the chart, about 2 pixels thick.
+  EXPECT_GT(speedPixels, int(s.width));
+  EXPECT_GT(countColour(picture, layout.curvatureChart, glm::dvec3(31.0), 25.0), int(s.width / 2));
 }
 
 }  // namespace
