@@ -33,6 +33,7 @@ void runPlot(const PlotCommandOptions& options) {
       parseImageSize(options.size, "--size", plot::kMaxPlotSide);
   plotOptions.gazeEvery = options.every;
   plotOptions.tickEvery = options.ticks;
+  plot::validatePlotOptions(plotOptions);
 
   const path::CameraPath path = parse::loadCameraPath(options.pathFile);
   const path::SampledPath sampled = path::samplePath(path);

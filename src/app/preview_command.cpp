@@ -95,17 +95,18 @@ void runPreview(const PreviewCommandOptions& options) {
       std::fprintf(stderr, "preview frame %d: %zu of %zu\n", camera.frame, k + 1, frames.size());
   }
   const double renderSeconds = std::chrono::duration<double>(Clock::now() - renderStart).count();
-  sheet.subtitle = fmt::format(
-      "{} of {} frames ({:.3g} s at {:g} fps), {}x{}, {} spp, {} bounce{}, rendered in {}",
-      frames.size(), sampled.summary.frameCount, sampled.summary.durationSeconds,
-      sampled.summary.fps, width, height, renderer.settings().samplesPerPixel,
-      renderer.settings().maxBounces, renderer.settings().maxBounces == 1 ? "" : "s",
-      formatDuration(renderSeconds));
+  // Only what the inputs determine goes on the sheet (not the render time), so the same
+  // command gives the same file.
+  sheet.subtitle =
+      fmt::format("{} of {} frames ({:.3g} s at {:g} fps), {}x{}, {} spp, {} bounce{}",
+                  frames.size(), sampled.summary.frameCount, sampled.summary.durationSeconds,
+                  sampled.summary.fps, width, height, renderer.settings().samplesPerPixel,
+                  renderer.settings().maxBounces, renderer.settings().maxBounces == 1 ? "" : "s");
   plot::writeContactSheet(options.output, sheet);
   if (!options.quiet)
     std::fprintf(
-        stderr, "wrote a contact sheet of %zu frames to %s in %s\n", frames.size(),
-        options.output.c_str(),
+        stderr, "wrote a contact sheet of %zu frames to %s: rendered in %s, %s in all\n",
+        frames.size(), options.output.c_str(), formatDuration(renderSeconds).c_str(),
         formatDuration(std::chrono::duration<double>(Clock::now() - start).count()).c_str());
 }
 

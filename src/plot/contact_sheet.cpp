@@ -19,7 +19,9 @@ ContactSheetLayout contactSheetLayout(int count, int tileWidth, int tileHeight, 
     double best = 1e300;
     for (int c = 1; c <= count; ++c) {
       const int r = (count + c - 1) / c;
-      const double aspect = static_cast<double>(c * cellW) / (r * cellH);
+      // The whole sheet's aspect, margins and title included.
+      const double aspect = static_cast<double>(2 * kSheetMargin + c * cellW - kSheetGap) /
+                            (2 * kSheetMargin + kSheetTitleHeight + r * cellH - kSheetGap);
       const double misfit = std::abs(std::log(aspect / (16.0 / 9.0)));
       if (misfit < best - 1e-12) best = misfit, columns = c;
     }

@@ -977,15 +977,19 @@ void drawLegend(cairo_t* cr, const PlotData& data) {
   }
 }
 
-void checkSize(const std::string& file, const PathPlotOptions& options) {
+}  // namespace
+
+void validatePlotOptions(const PathPlotOptions& options) {
   if (options.width < kMinPlotSide || options.height < kMinPlotSide ||
       options.width > kMaxPlotSide || options.height > kMaxPlotSide)
     throw Error(SourceLoc{"--size", 0, 0},
-                fmt::format("{}x{} is not a plot size for {}; each side must be from {} to {}",
-                            options.width, options.height, file, kMinPlotSide, kMaxPlotSide));
+                fmt::format("{}x{} is not a plot size; each side must be from {} to {} pixels",
+                            options.width, options.height, kMinPlotSide, kMaxPlotSide));
+  if (options.gazeEvery < 0)
+    throw Error(SourceLoc{"--every", 0, 0}, "the gaze step must be a number of frames >= 1");
+  if (options.tickEvery < 0)
+    throw Error(SourceLoc{"--ticks", 0, 0}, "the tick step must be a number of frames >= 1");
 }
-
-}  // namespace
 
 int gazeStep(const PathPlotOptions& options, int frameCount) {
   return options.gazeEvery > 0 ? options.gazeEvery : autoStep(frameCount, 12);
@@ -1002,7 +1006,7 @@ PathPlotLayout pathPlotLayout(const PathPlotInput& input, const PathPlotOptions&
 void writePathPlot(const std::string& file, const PathPlotInput& input,
                    const PathPlotOptions& options) {
   const PlotFormat format = plotFormatFromPath(file);
-  checkSize(file, options);
+  validatePlotOptions(options);
   const PlotData data = preparePlot(input, options);
   Canvas canvas(format, options.width, options.height, "flypath plot of " + input.pathFile);
   cairo_t* cr = canvas.context();

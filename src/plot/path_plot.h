@@ -57,9 +57,13 @@ PathPlotLayout pathPlotLayout(const PathPlotInput& input, const PathPlotOptions&
 int gazeStep(const PathPlotOptions& options, int frameCount);
 int tickStep(const PathPlotOptions& options, int frameCount);
 
+// Throws Error located at "--size" if a side is outside kMinPlotSide ... kMaxPlotSide, or at
+// "--every" / "--ticks" if a step is negative.
+void validatePlotOptions(const PathPlotOptions& options);
+
 // Draws the plot and writes it to `file` in the format of its extension (.png, .svg, .pdf),
-// whole or not at all. Throws Error located at `file` for an unknown extension or a size
-// outside kMinPlotSide ... kMaxPlotSide, and IoError for an unwritable folder or a full disk.
+// whole or not at all. Throws Error located at `file` for an unknown extension, as
+// validatePlotOptions for bad options, and IoError for an unwritable folder or a full disk.
 void writePathPlot(const std::string& file, const PathPlotInput& input,
                    const PathPlotOptions& options);
 

@@ -35,6 +35,9 @@ TEST(ContactSheetLayout, ColumnsAsAskedAndNeverMoreThanTiles) {
   EXPECT_EQ(contactSheetLayout(1, 320, 180).columns, 1);
   EXPECT_EQ(contactSheetLayout(7, 320, 180).rows * contactSheetLayout(7, 320, 180).columns >= 7,
             true);
+  // The whole sheet, margins and title included, is what comes closest to 16:9: three small
+  // frames in one row (232 x 122, 1.90) rather than two rows (160 x 184, 0.87).
+  EXPECT_EQ(contactSheetLayout(3, 64, 36).columns, 3);
   // Tall frames go in more columns than wide ones.
   EXPECT_GT(contactSheetLayout(12, 90, 160).columns, contactSheetLayout(12, 320, 180).columns);
 }
