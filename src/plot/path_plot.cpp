@@ -31,8 +31,8 @@ const glm::dvec3 kFallback{1.00, 0.50, 0.05};
 const glm::dvec3 kNearVertical{0.89, 0.47, 0.76};
 const glm::dvec3 kLookAt{0.55, 0.34, 0.29};
 const glm::dvec3 kBoundsLine{0.62, 0.62, 0.64};
-// Scene silhouettes alternate between two neutral greys, so neighbouring objects separate.
-const glm::dvec3 kSceneFill[2] = {{0.88, 0.88, 0.89}, {0.82, 0.82, 0.84}};
+// The scene's lightest grey (for the legend; drawSceneLayer shades below it).
+const glm::dvec3 kSceneFill{0.90, 0.90, 0.91};
 
 constexpr double kCurveWidth = 2.6;
 
@@ -205,48 +205,93 @@ const TextStyle kPanelTitle{12.0, true, kInk};
 
 // ---- the scene ----
 
-// The objects' silhouettes: every triangle filled into an offscreen image (the union of
-// triangles fills once with the nonzero rule, so overlaps do not darken), then painted into
-// the panel. An image rather than paths keeps an SVG or PDF of a million-triangle scene small;
-// for them it is drawn at twice the resolution.
-void drawSceneLayer(cairo_t* cr, bool vector, const PixelRect& panel, const Project& project,
-                    const PlotData& data) {
+// How a panel sees the scene: the distance of a point from the viewer along the view (to
+// paint back to front) and the unit direction from a point toward the viewer (to shade).
+struct SceneView {
+  std::function<double(const glm::dvec3&)> depth;
+  std::function<glm::dvec3(const glm::dvec3&)> towardViewer;
+};
+
+SceneView orthoSceneView(const OrthoMapping& m) {
+  // The axis the view looks along, and which way: top looks down -k, front along +b, side
+  // along -a (projection.h).
+  const int axis = 3 - m.view.horizontalAxis - m.view.verticalAxis;
+  const double sign = m.view.kind == OrthoViewKind::Front ? 1.0 : -1.0;
+  glm::dvec3 toward(0.0);
+  toward[axis] = -sign;
+  return {[axis, sign](const glm::dvec3& p) { return sign * p[axis]; },
+          [toward](const glm::dvec3&) { return toward; }};
+}
+
+SceneView perspectiveSceneView(const PerspectiveMapping& m) {
+  return {[m](const glm::dvec3& p) { return m.depth(p); },
+          [eye = m.eye](const glm::dvec3& p) { return glm::normalize(eye - p); }};
+}
+
+// The objects, flat-shaded and painted back to front (the painter's algorithm: the nearest
+// triangle of each pixel is painted last) in neutral greys, into an offscreen image at twice
+// the panel's resolution without antialiasing (separately antialiased neighbours would show
+// seams), then scaled down with a box filter into the panel: smooth edges, no seams. An image
+// rather than paths also keeps an SVG or PDF of a million-triangle scene small. The path is
+// drawn over it, never hidden.
+void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const Project& project,
+                    const SceneView& view, const PlotData& data) {
   if (data.input.objects.empty()) return;
-  const double supersample = vector ? 2.0 : 1.0;
-  const int w = std::max(1, static_cast<int>(std::ceil(panel.width * supersample)));
-  const int h = std::max(1, static_cast<int>(std::ceil(panel.height * supersample)));
-  cairo_surface_t* layer = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-  cairo_t* lc = cairo_create(layer);
-  cairo_scale(lc, supersample, supersample);
-  cairo_translate(lc, -panel.x, -panel.y);
-  cairo_set_fill_rule(lc, CAIRO_FILL_RULE_WINDING);
+  struct Flat {
+    double depth;
+    glm::dvec2 a, b, c;
+    double grey;
+  };
+  std::vector<Flat> flats;
   for (size_t k = 0; k < data.input.objects.size(); ++k) {
     const geometry::TriangleMesh& mesh = *data.input.objects[k].mesh;
     std::vector<std::optional<glm::dvec2>> pixels(mesh.positions.size());
     for (size_t v = 0; v < mesh.positions.size(); ++v) pixels[v] = project(mesh.positions[v]);
+    // Neighbouring objects alternate between two base greys, so they separate.
+    const double base = k % 2 == 0 ? 0.90 : 0.84;
     for (const glm::uvec3& tri : mesh.triangles) {
       const auto& a = pixels[tri.x];
       const auto& b = pixels[tri.y];
       const auto& c = pixels[tri.z];
       if (!a || !b || !c) continue;
-      // Orientation does not matter for the union, except that the nonzero rule would
-      // cancel overlapping triangles of opposite winding: make every one counter-clockwise.
-      const double area = (b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y);
-      const glm::dvec2& second = area >= 0.0 ? *b : *c;
-      const glm::dvec2& third = area >= 0.0 ? *c : *b;
-      cairo_move_to(lc, a->x, a->y);
-      cairo_line_to(lc, second.x, second.y);
-      cairo_line_to(lc, third.x, third.y);
-      cairo_close_path(lc);
+      const glm::dvec3& pa = mesh.positions[tri.x];
+      const glm::dvec3& pb = mesh.positions[tri.y];
+      const glm::dvec3& pc = mesh.positions[tri.z];
+      const glm::dvec3 centroid = (pa + pb + pc) / 3.0;
+      const glm::dvec3 n = glm::cross(pb - pa, pc - pa);
+      const double length = glm::length(n);
+      // Two-sided Lambert under a light at the viewer: faces turned away from the view are
+      // darker, so shapes read.
+      const double facing =
+          length > 0.0 ? std::abs(glm::dot(n / length, view.towardViewer(centroid))) : 1.0;
+      flats.push_back({view.depth(centroid), *a, *b, *c, base * (0.70 + 0.30 * facing)});
     }
-    setColor(lc, kSceneFill[k % 2]);
+  }
+  std::sort(flats.begin(), flats.end(),
+            [](const Flat& x, const Flat& y) { return x.depth > y.depth; });
+
+  constexpr double kSupersample = 2.0;
+  const int w = std::max(1, static_cast<int>(std::ceil(panel.width * kSupersample)));
+  const int h = std::max(1, static_cast<int>(std::ceil(panel.height * kSupersample)));
+  cairo_surface_t* layer = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* lc = cairo_create(layer);
+  cairo_set_antialias(lc, CAIRO_ANTIALIAS_NONE);
+  cairo_scale(lc, kSupersample, kSupersample);
+  cairo_translate(lc, -panel.x, -panel.y);
+  for (const Flat& f : flats) {
+    cairo_move_to(lc, f.a.x, f.a.y);
+    cairo_line_to(lc, f.b.x, f.b.y);
+    cairo_line_to(lc, f.c.x, f.c.y);
+    cairo_close_path(lc);
+    setColor(lc, glm::dvec3(f.grey, f.grey, f.grey + 0.01));
     cairo_fill(lc);
   }
   cairo_destroy(lc);
   cairo_save(cr);
   cairo_translate(cr, panel.x, panel.y);
-  cairo_scale(cr, 1.0 / supersample, 1.0 / supersample);
+  cairo_scale(cr, 1.0 / kSupersample, 1.0 / kSupersample);
   cairo_set_source_surface(cr, layer, 0.0, 0.0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
   cairo_paint(cr);
   cairo_restore(cr);
   cairo_surface_destroy(layer);
@@ -639,7 +684,7 @@ void drawPathLayers(cairo_t* cr, const Project& project, const PlotData& data, b
   drawMarkers(cr, project, data);
 }
 
-void drawOrthoPanel(cairo_t* cr, bool vector, const OrthoMapping& m, const PlotData& data) {
+void drawOrthoPanel(cairo_t* cr, const OrthoMapping& m, const PlotData& data) {
   const PixelRect& r = m.panel;
   const int depthAxis = 3 - m.view.horizontalAxis - m.view.verticalAxis;
   const char* looking = m.view.kind == OrthoViewKind::Top     ? "looking down -"
@@ -653,7 +698,7 @@ void drawOrthoPanel(cairo_t* cr, bool vector, const OrthoMapping& m, const PlotD
   clipTo(cr, r);
   drawOrthoGrid(cr, m, h, v);
   const Project project = projectOrtho(m);
-  drawSceneLayer(cr, vector, r, project, data);
+  drawSceneLayer(cr, r, project, orthoSceneView(m), data);
   drawPathLayers(cr, project, data, /*ortho=*/true, m.view.kind == OrthoViewKind::Top);
   cairo_restore(cr);
   drawOrthoTickLabels(cr, m, h, v);
@@ -706,7 +751,7 @@ void drawAxisTriad(cairo_t* cr, const PerspectiveMapping& m) {
   }
 }
 
-void drawPerspectivePanel(cairo_t* cr, bool vector, const PlotData& data) {
+void drawPerspectivePanel(cairo_t* cr, const PlotData& data) {
   const PerspectiveMapping& m = data.layout.perspective;
   const PixelRect& r = m.panel;
   drawPanelTitle(cr, r, "perspective",
@@ -715,7 +760,7 @@ void drawPerspectivePanel(cairo_t* cr, bool vector, const PlotData& data) {
   clipTo(cr, r);
   drawPerspectiveGround(cr, m, data);
   const Project project = projectPerspective(m);
-  drawSceneLayer(cr, vector, r, project, data);
+  drawSceneLayer(cr, r, project, perspectiveSceneView(m), data);
   drawPathLayers(cr, project, data, /*ortho=*/false, false);
   drawAxisTriad(cr, m);
   cairo_restore(cr);
@@ -954,7 +999,7 @@ void drawLegend(cairo_t* cr, const PlotData& data) {
   if (!data.input.objects.empty())
     entries.push_back({[&](glm::dvec2 c) {
                          cairo_rectangle(cr, c.x - 9.0, c.y - 5.0, 18.0, 10.0);
-                         setColor(cr, kSceneFill[0]);
+                         setColor(cr, kSceneFill);
                          cairo_fill(cr);
                        },
                        fmt::format("scene: {} objects", data.input.objects.size())});
@@ -1010,11 +1055,10 @@ void writePathPlot(const std::string& file, const PathPlotInput& input,
   const PlotData data = preparePlot(input, options);
   Canvas canvas(format, options.width, options.height, "flypath plot of " + input.pathFile);
   cairo_t* cr = canvas.context();
-  const bool vector = format != PlotFormat::Png;
   drawTitle(cr, data);
   drawLegend(cr, data);
-  for (const OrthoMapping& m : data.layout.ortho) drawOrthoPanel(cr, vector, m, data);
-  drawPerspectivePanel(cr, vector, data);
+  for (const OrthoMapping& m : data.layout.ortho) drawOrthoPanel(cr, m, data);
+  drawPerspectivePanel(cr, data);
   drawColorBar(cr, data);
   drawStripChart(cr, data.layout.speedChart,
                  {"speed", "units/s", [](const CurveSample& s) { return s.speed; }, true}, data,

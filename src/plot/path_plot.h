@@ -12,7 +12,7 @@
 //   - frames whose gaze is a limit direction (vanishing velocity) ringed in orange, stretches
 //     whose up vector was not level (near-vertical gaze) underlaid in pink, and a gaze that
 //     jumps more than 45 degrees in one frame marked with a red cross (also in the charts);
-//   - the scene's objects as grey silhouettes of their triangles, outlined by their bounds,
+//   - the scene's objects, their triangles flat-shaded in greys, outlined by their bounds,
 //     and the look-at point;
 //   - strip charts of speed and curvature over time;
 //   - a title with the path file, the curve, its length, the duration and the frame count.

@@ -13,3 +13,8 @@ if(FLYPATH_BUILD_TESTS)
       projection_test.cpp
     LIBS flypath_plot PkgConfig::OpenImageIO EXPAT::EXPAT flypath_glm)
 endif()
+if(FLYPATH_BUILD_BENCHMARKS)
+  flypath_add_benchmark(plot_benchmark
+    SOURCES plot_benchmark.cpp
+    LIBS flypath_plot)
+endif()
