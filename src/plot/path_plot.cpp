@@ -36,6 +36,8 @@ const glm::dvec3 kSceneFill{0.90, 0.90, 0.91};
 
 constexpr double kCurveWidth = 2.6;
 
+const char* const kAxisNames[] = {"x", "y", "z"};
+
 // A panel's projection: a pixel, or nothing for a point the view cannot show (behind the
 // perspective camera).
 using Project = std::function<std::optional<glm::dvec2>(const glm::dvec3&)>;
@@ -105,7 +107,7 @@ PlotData preparePlot(const PathPlotInput& input, const PathPlotOptions& options)
   data.tickEvery = tickStep(options, sampled.summary.frameCount);
   const Bounds3 view = plotViewBounds(pathBounds(input, data.samples), data.objectBounds);
   data.layout =
-      layoutPathPlot(options.width, options.height, view, dominantAxis(path.camera.worldUp));
+      layoutPathPlot(options.width, options.height, view, worldFrameFor(path.camera.worldUp));
   const glm::dvec3 extent = pathBounds(input, data.samples).extent();
   data.glyphLength = 0.09 * std::max({extent.x, extent.y, extent.z, 1e-9});
   return data;
@@ -205,27 +207,55 @@ const TextStyle kPanelTitle{12.0, true, kInk};
 
 // ---- the scene ----
 
-// How a panel sees the scene: the distance of a point from the viewer along the view (to
-// paint back to front) and the unit direction from a point toward the viewer (to shade).
-struct SceneView {
+// How a panel sees the world beyond projecting it: how far a point is in front of the near
+// plane (> 0: drawable; orthographic views have no near plane), its distance from the viewer
+// along the view (to paint back to front), and the unit direction from it toward the viewer
+// (to shade).
+struct PanelView {
+  Project project;
+  std::function<double(const glm::dvec3&)> inFront;
   std::function<double(const glm::dvec3&)> depth;
   std::function<glm::dvec3(const glm::dvec3&)> towardViewer;
 };
 
-SceneView orthoSceneView(const OrthoMapping& m) {
-  // The axis the view looks along, and which way: top looks down -k, front along +b, side
-  // along -a (projection.h).
-  const int axis = 3 - m.view.horizontalAxis - m.view.verticalAxis;
-  const double sign = m.view.kind == OrthoViewKind::Front ? 1.0 : -1.0;
-  glm::dvec3 toward(0.0);
-  toward[axis] = -sign;
-  return {[axis, sign](const glm::dvec3& p) { return sign * p[axis]; },
-          [toward](const glm::dvec3&) { return toward; }};
+PanelView orthoPanelView(const OrthoMapping& m) {
+  const SignedAxis toward = m.view.towardViewer;
+  return {projectOrtho(m), [](const glm::dvec3&) { return 1.0; },
+          [toward](const glm::dvec3& p) { return -toward.of(p); },
+          [v = toward.vector()](const glm::dvec3&) { return v; }};
 }
 
-SceneView perspectiveSceneView(const PerspectiveMapping& m) {
-  return {[m](const glm::dvec3& p) { return m.depth(p); },
+PanelView perspectivePanelView(const PerspectiveMapping& m) {
+  // Clipped a little beyond the projection's own near limit, so clipped points project.
+  return {projectPerspective(m),
+          [m](const glm::dvec3& p) { return m.depth(p) - 2.0 * m.nearDistance; },
+          [m](const glm::dvec3& p) { return m.depth(p); },
           [eye = m.eye](const glm::dvec3& p) { return glm::normalize(eye - p); }};
+}
+
+// The part of the polygon in front of the near plane (Sutherland-Hodgman against one plane).
+std::vector<glm::dvec3> clipToFront(const std::vector<glm::dvec3>& polygon, const PanelView& view) {
+  std::vector<glm::dvec3> out;
+  for (size_t k = 0; k < polygon.size(); ++k) {
+    const glm::dvec3& a = polygon[k];
+    const glm::dvec3& b = polygon[(k + 1) % polygon.size()];
+    const double da = view.inFront(a), db = view.inFront(b);
+    if (da > 0.0) out.push_back(a);
+    if ((da > 0.0) != (db > 0.0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+// A world-space segment, clipped to the near plane, as a path (not stroked).
+void segmentPath(cairo_t* cr, glm::dvec3 a, glm::dvec3 b, const PanelView& view) {
+  const double da = view.inFront(a), db = view.inFront(b);
+  if (da <= 0.0 && db <= 0.0) return;
+  if (da <= 0.0) a = a + (b - a) * (da / (da - db));
+  if (db <= 0.0) b = b + (a - b) * (db / (db - da));
+  const auto p = view.project(a), q = view.project(b);
+  if (!p || !q) return;
+  cairo_move_to(cr, p->x, p->y);
+  cairo_line_to(cr, q->x, q->y);
 }
 
 // The objects, flat-shaded and painted back to front (the painter's algorithm: the nearest
@@ -234,29 +264,36 @@ SceneView perspectiveSceneView(const PerspectiveMapping& m) {
 // seams), then scaled down with a box filter into the panel: smooth edges, no seams. An image
 // rather than paths also keeps an SVG or PDF of a million-triangle scene small. The path is
 // drawn over it, never hidden.
-void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const Project& project,
-                    const SceneView& view, const PlotData& data) {
+void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const PanelView& view,
+                    const PlotData& data) {
   if (data.input.objects.empty()) return;
   struct Flat {
     double depth;
-    glm::dvec2 a, b, c;
+    std::vector<glm::dvec2> corners;
     double grey;
   };
   std::vector<Flat> flats;
   for (size_t k = 0; k < data.input.objects.size(); ++k) {
     const geometry::TriangleMesh& mesh = *data.input.objects[k].mesh;
     std::vector<std::optional<glm::dvec2>> pixels(mesh.positions.size());
-    for (size_t v = 0; v < mesh.positions.size(); ++v) pixels[v] = project(mesh.positions[v]);
+    for (size_t v = 0; v < mesh.positions.size(); ++v)
+      if (view.inFront(mesh.positions[v]) > 0.0) pixels[v] = view.project(mesh.positions[v]);
     // Neighbouring objects alternate between two base greys, so they separate.
-    const double base = k % 2 == 0 ? 0.90 : 0.84;
+    const double base = k % 2 == 0 ? kSceneFill.x : kSceneFill.x - 0.06;
     for (const glm::uvec3& tri : mesh.triangles) {
-      const auto& a = pixels[tri.x];
-      const auto& b = pixels[tri.y];
-      const auto& c = pixels[tri.z];
-      if (!a || !b || !c) continue;
       const glm::dvec3& pa = mesh.positions[tri.x];
       const glm::dvec3& pb = mesh.positions[tri.y];
       const glm::dvec3& pc = mesh.positions[tri.z];
+      Flat flat;
+      if (pixels[tri.x] && pixels[tri.y] && pixels[tri.z]) {
+        flat.corners = {*pixels[tri.x], *pixels[tri.y], *pixels[tri.z]};
+      } else {
+        // Across the near plane (a ground plane under the perspective camera): the part in
+        // front, rather than nothing.
+        for (const glm::dvec3& p : clipToFront({pa, pb, pc}, view))
+          if (const auto q = view.project(p)) flat.corners.push_back(*q);
+        if (flat.corners.size() < 3) continue;
+      }
       const glm::dvec3 centroid = (pa + pb + pc) / 3.0;
       const glm::dvec3 n = glm::cross(pb - pa, pc - pa);
       const double length = glm::length(n);
@@ -264,7 +301,9 @@ void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const Project& project,
       // darker, so shapes read.
       const double facing =
           length > 0.0 ? std::abs(glm::dot(n / length, view.towardViewer(centroid))) : 1.0;
-      flats.push_back({view.depth(centroid), *a, *b, *c, base * (0.70 + 0.30 * facing)});
+      flat.depth = view.depth(centroid);
+      flat.grey = base * (0.70 + 0.30 * facing);
+      flats.push_back(std::move(flat));
     }
   }
   std::sort(flats.begin(), flats.end(),
@@ -279,9 +318,8 @@ void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const Project& project,
   cairo_scale(lc, kSupersample, kSupersample);
   cairo_translate(lc, -panel.x, -panel.y);
   for (const Flat& f : flats) {
-    cairo_move_to(lc, f.a.x, f.a.y);
-    cairo_line_to(lc, f.b.x, f.b.y);
-    cairo_line_to(lc, f.c.x, f.c.y);
+    cairo_move_to(lc, f.corners[0].x, f.corners[0].y);
+    for (size_t k = 1; k < f.corners.size(); ++k) cairo_line_to(lc, f.corners[k].x, f.corners[k].y);
     cairo_close_path(lc);
     setColor(lc, glm::dvec3(f.grey, f.grey, f.grey + 0.01));
     cairo_fill(lc);
@@ -298,15 +336,15 @@ void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const Project& project,
 }
 
 // The objects' bounds: a rectangle in an orthographic view, a box in the perspective one.
-void drawObjectBounds(cairo_t* cr, const Project& project, const PlotData& data) {
+void drawObjectBounds(cairo_t* cr, const PanelView& view, const PlotData& data) {
   cairo_save(cr);
   const double dash[] = {4.0, 3.0};
   cairo_set_dash(cr, dash, 2, 0.0);
-  for (size_t k = 0; k < data.objectBounds.size(); ++k) {
-    const Bounds3& b = data.objectBounds[k];
+  for (const Bounds3& b : data.objectBounds) {
     if (b.empty()) continue;
     for (int edge = 0; edge < 12; ++edge) {
-      // Edge `edge` runs along axis edge / 4 with the other two corners' bits from edge % 4.
+      // Edge `edge` runs along axis edge / 4; the other two coordinates are lo or hi by the
+      // bits of edge % 4.
       const int axis = edge / 4;
       glm::dvec3 p0, p1;
       for (int i = 0, bit = 0; i < 3; ++i) {
@@ -317,9 +355,7 @@ void drawObjectBounds(cairo_t* cr, const Project& project, const PlotData& data)
           p0[i] = p1[i] = ((edge % 4) >> bit++) & 1 ? b.hi[i] : b.lo[i];
         }
       }
-      const auto a = project(p0);
-      const auto c = project(p1);
-      if (a && c) cairo_move_to(cr, a->x, a->y), cairo_line_to(cr, c->x, c->y);
+      segmentPath(cr, p0, p1, view);
     }
     setColor(cr, kBoundsLine);
     cairo_set_line_width(cr, 0.8);
@@ -616,42 +652,32 @@ std::pair<Ticks, Ticks> orthoTicks(const OrthoMapping& m) {
 
 void drawOrthoGrid(cairo_t* cr, const OrthoMapping& m, const Ticks& h, const Ticks& v) {
   const PixelRect& r = m.panel;
-  for (double value : h.values) {
-    glm::dvec3 w(0.0);
-    w[m.view.horizontalAxis] = value;
-    const double x = m.toPixel(w).x;
-    strokeLine(cr, {x, r.y}, {x, r.bottom()}, kGridLine, 1.0);
-  }
-  for (double value : v.values) {
-    glm::dvec3 w(0.0);
-    w[m.view.verticalAxis] = value;
-    const double y = m.toPixel(w).y;
-    strokeLine(cr, {r.x, y}, {r.right(), y}, kGridLine, 1.0);
-  }
+  for (double value : h.values)
+    strokeLine(cr, {m.pixelX(value), r.y}, {m.pixelX(value), r.bottom()}, kGridLine, 1.0);
+  for (double value : v.values)
+    strokeLine(cr, {r.x, m.pixelY(value)}, {r.right(), m.pixelY(value)}, kGridLine, 1.0);
 }
 
+// Tick labels give world coordinates: along a negative axis (-z across, for a camera.up of
+// -z) they decrease to the right or upward.
 void drawOrthoTickLabels(cairo_t* cr, const OrthoMapping& m, const Ticks& h, const Ticks& v) {
   const PixelRect& r = m.panel;
   for (double value : h.values) {
-    glm::dvec3 w(0.0);
-    w[m.view.horizontalAxis] = value;
-    const double x = m.toPixel(w).x;
+    const double x = m.pixelX(value);
     strokeLine(cr, {x, r.bottom()}, {x, r.bottom() + 4.0}, kFrameLine, 1.0);
-    drawText(cr, tickLabel(value, h.step), {x, r.bottom() + 6.0}, kTickText, HAlign::Centre,
-             VAlign::Top);
+    drawText(cr, tickLabel(m.view.horizontal.sign * value, h.step), {x, r.bottom() + 6.0},
+             kTickText, HAlign::Centre, VAlign::Top);
   }
   for (double value : v.values) {
-    glm::dvec3 w(0.0);
-    w[m.view.verticalAxis] = value;
-    const double y = m.toPixel(w).y;
+    const double y = m.pixelY(value);
     strokeLine(cr, {r.x - 4.0, y}, {r.x, y}, kFrameLine, 1.0);
-    drawText(cr, tickLabel(value, v.step), {r.x - 6.0, y}, kTickText, HAlign::Right,
-             VAlign::Middle);
+    drawText(cr, tickLabel(m.view.vertical.sign * value, v.step), {r.x - 6.0, y}, kTickText,
+             HAlign::Right, VAlign::Middle);
   }
   const TextStyle axisText{11.0, true, kMutedInk};
-  drawText(cr, axisName(m.view.horizontalAxis), {r.right(), r.bottom() + 20.0}, axisText,
+  drawText(cr, kAxisNames[m.view.horizontal.axis], {r.right(), r.bottom() + 20.0}, axisText,
            HAlign::Right, VAlign::Top);
-  drawText(cr, axisName(m.view.verticalAxis), {r.x - 44.0, r.y}, axisText, HAlign::Left,
+  drawText(cr, kAxisNames[m.view.vertical.axis], {r.x - 44.0, r.y}, axisText, HAlign::Left,
            VAlign::Top);
 }
 
@@ -662,9 +688,10 @@ void drawPanelTitle(cairo_t* cr, const PixelRect& r, const std::string& title,
 }
 
 // What every view draws over its background, back to front.
-void drawPathLayers(cairo_t* cr, const Project& project, const PlotData& data, bool ortho,
+void drawPathLayers(cairo_t* cr, const PanelView& view, const PlotData& data, bool ortho,
                     bool labelWeights) {
-  drawObjectBounds(cr, project, data);
+  const Project& project = view.project;
+  drawObjectBounds(cr, view, data);
   drawControlPolygon(cr, project, data, labelWeights);
   drawNearVerticalStretches(cr, project, data);
   drawCurve(cr, project, data);
@@ -686,20 +713,17 @@ void drawPathLayers(cairo_t* cr, const Project& project, const PlotData& data, b
 
 void drawOrthoPanel(cairo_t* cr, const OrthoMapping& m, const PlotData& data) {
   const PixelRect& r = m.panel;
-  const int depthAxis = 3 - m.view.horizontalAxis - m.view.verticalAxis;
-  const char* looking = m.view.kind == OrthoViewKind::Top     ? "looking down -"
-                        : m.view.kind == OrthoViewKind::Front ? "looking along +"
-                                                              : "looking along -";
-  drawPanelTitle(cr, r, m.view.name,
-                 fmt::format("{} right, {} up, {}{}; scene units", axisName(m.view.horizontalAxis),
-                             axisName(m.view.verticalAxis), looking, axisName(depthAxis)));
+  drawPanelTitle(
+      cr, r, m.view.name,
+      fmt::format("{} right, {} up, looking along {}; scene units", m.view.horizontal.name(),
+                  m.view.vertical.name(), (-m.view.towardViewer).name()));
   const auto [h, v] = orthoTicks(m);
   cairo_save(cr);
   clipTo(cr, r);
   drawOrthoGrid(cr, m, h, v);
-  const Project project = projectOrtho(m);
-  drawSceneLayer(cr, r, project, orthoSceneView(m), data);
-  drawPathLayers(cr, project, data, /*ortho=*/true, m.view.kind == OrthoViewKind::Top);
+  const PanelView view = orthoPanelView(m);
+  drawSceneLayer(cr, r, view, data);
+  drawPathLayers(cr, view, data, /*ortho=*/true, m.view.kind == OrthoViewKind::Top);
   cairo_restore(cr);
   drawOrthoTickLabels(cr, m, h, v);
   drawPanelFrame(cr, r);
@@ -707,31 +731,25 @@ void drawOrthoPanel(cairo_t* cr, const OrthoMapping& m, const PlotData& data) {
 
 // A grid on the ground (the lowest level of the view bounds) for depth, and the world axes
 // as a small triad in the corner.
-void drawPerspectiveGround(cairo_t* cr, const PerspectiveMapping& m, const PlotData& data) {
+void drawPerspectiveGround(cairo_t* cr, const PanelView& view, const PlotData& data) {
   const Bounds3& b = data.layout.viewBounds;
-  const int k = data.layout.upAxis;
-  const int a = (k + 1) % 3;
-  const int c = (k + 2) % 3;
-  const Ticks ta = niceTicks(b.lo[a], b.hi[a], 8);
-  const Ticks tc = niceTicks(b.lo[c], b.hi[c], 8);
-  const double step = std::max(ta.step, tc.step);
-  const double loA = std::floor(b.lo[a] / step) * step, hiA = std::ceil(b.hi[a] / step) * step;
-  const double loC = std::floor(b.lo[c] / step) * step, hiC = std::ceil(b.hi[c] / step) * step;
-  auto ground = [&](double u, double v) {
-    glm::dvec3 p(0.0);
-    p[a] = u;
-    p[c] = v;
-    p[k] = b.lo[k];
-    return m.toPixel(p);
+  const WorldFrame& frame = data.layout.frame;
+  const auto range = [&](const SignedAxis& axis) {
+    const double p = axis.of(b.lo), q = axis.of(b.hi);
+    return glm::dvec2(std::min(p, q), std::max(p, q));
   };
-  for (double u = loA; u <= hiA + 1e-9 * step; u += step) {
-    const auto p = ground(u, loC), q = ground(u, hiC);
-    if (p && q) strokeLine(cr, *p, *q, kGridLine, 1.0);
-  }
-  for (double v = loC; v <= hiC + 1e-9 * step; v += step) {
-    const auto p = ground(loA, v), q = ground(hiA, v);
-    if (p && q) strokeLine(cr, *p, *q, kGridLine, 1.0);
-  }
+  const glm::dvec2 ra = range(frame.a), rb = range(frame.b);
+  const double ground = range(frame.up).x;
+  const double step = std::max(niceTicks(ra.x, ra.y, 8).step, niceTicks(rb.x, rb.y, 8).step);
+  const double loA = std::floor(ra.x / step) * step, hiA = std::ceil(ra.y / step) * step;
+  const double loB = std::floor(rb.x / step) * step, hiB = std::ceil(rb.y / step) * step;
+  for (double u = loA; u <= hiA + 1e-9 * step; u += step)
+    segmentPath(cr, frame.point(u, loB, ground), frame.point(u, hiB, ground), view);
+  for (double v = loB; v <= hiB + 1e-9 * step; v += step)
+    segmentPath(cr, frame.point(loA, v, ground), frame.point(hiA, v, ground), view);
+  setColor(cr, kGridLine);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
 }
 
 void drawAxisTriad(cairo_t* cr, const PerspectiveMapping& m) {
@@ -746,7 +764,7 @@ void drawAxisTriad(cairo_t* cr, const PerspectiveMapping& m) {
     const double length = glm::length(d);
     const glm::dvec2 labelAt =
         length > 1e-3 ? origin + (20.0 + 8.0) * d : origin + glm::dvec2(6.0, -6.0);
-    drawText(cr, axisName(axis), labelAt, TextStyle{10.0, true, kMutedInk}, HAlign::Centre,
+    drawText(cr, kAxisNames[axis], labelAt, TextStyle{10.0, true, kMutedInk}, HAlign::Centre,
              VAlign::Middle);
   }
 }
@@ -758,10 +776,10 @@ void drawPerspectivePanel(cairo_t* cr, const PlotData& data) {
                  "frustums at the gaze frames; ground grid at the lowest level");
   cairo_save(cr);
   clipTo(cr, r);
-  drawPerspectiveGround(cr, m, data);
-  const Project project = projectPerspective(m);
-  drawSceneLayer(cr, r, project, perspectiveSceneView(m), data);
-  drawPathLayers(cr, project, data, /*ortho=*/false, false);
+  drawPerspectiveGround(cr, perspectivePanelView(m), data);
+  const PanelView view = perspectivePanelView(m);
+  drawSceneLayer(cr, r, view, data);
+  drawPathLayers(cr, view, data, /*ortho=*/false, false);
   drawAxisTriad(cr, m);
   cairo_restore(cr);
   drawPanelFrame(cr, r);

@@ -29,12 +29,13 @@ PixelRect panelIn(const PixelRect& cell) {
 
 }  // namespace
 
-PathPlotLayout layoutPathPlot(int width, int height, const Bounds3& viewBounds, int upAxis) {
+PathPlotLayout layoutPathPlot(int width, int height, const Bounds3& viewBounds,
+                              const WorldFrame& frame) {
   PathPlotLayout layout;
   layout.width = width;
   layout.height = height;
   layout.viewBounds = viewBounds;
-  layout.upAxis = upAxis;
+  layout.frame = frame;
   const double w = width;
   const double h = height;
   layout.title = {kMargin, kMargin, w - 2.0 * kMargin, kTitleHeight};
@@ -53,24 +54,42 @@ PathPlotLayout layoutPathPlot(int width, int height, const Bounds3& viewBounds, 
   const double gridTop = layout.legend.bottom() + 4.0;
   const double gridBottom = stripsTop - 6.0;
   const double cellW = 0.5 * (contentRight - kMargin);
-  const double cellH = 0.5 * (gridBottom - gridTop);
-  const PixelRect topPanel = panelIn({kMargin, gridTop, cellW, cellH});
-  const PixelRect perspectivePanel = panelIn({kMargin + cellW, gridTop, cellW, cellH});
-  const PixelRect frontPanel = panelIn({kMargin, gridTop + cellH, cellW, cellH});
-  const PixelRect sidePanel = panelIn({kMargin + cellW, gridTop + cellH, cellW, cellH});
+  const double gridH = gridBottom - gridTop;
+  // The rows share the height so that the shared scale is as large as it can be: the top row
+  // shows the extent along b, the bottom row the extent along up, so with scale s they need
+  // eb s and eu s plus their overheads. A flat path gets a low bottom row instead of two
+  // half-empty ones; the top row keeps 40 to 75% (the perspective view shares it).
+  const double overhead = kPanelTop + kPanelBottom + 2.0 * kViewPadding;
+  const double across = cellW - kPanelLeft - kPanelRight - 2.0 * kViewPadding;
+  const auto extentAlong = [&](const SignedAxis& axis) {
+    return std::max(std::abs(axis.of(viewBounds.hi) - axis.of(viewBounds.lo)), 1e-12);
+  };
+  const double ea = extentAlong(frame.a), eb = extentAlong(frame.b), eu = extentAlong(frame.up);
+  const double scaleFit =
+      std::min({across / ea, across / eb, (gridH - 2.0 * overhead) / (eb + eu)});
+  const double spare = std::max(0.0, gridH - 2.0 * overhead - (eb + eu) * scaleFit);
+  const double topH =
+      std::clamp(eb * scaleFit + overhead + 0.5 * spare, 0.40 * gridH, 0.75 * gridH);
+  const PixelRect topPanel = panelIn({kMargin, gridTop, cellW, topH});
+  const PixelRect perspectivePanel = panelIn({kMargin + cellW, gridTop, cellW, topH});
+  const PixelRect frontPanel = panelIn({kMargin, gridTop + topH, cellW, gridH - topH});
+  const PixelRect sidePanel = panelIn({kMargin + cellW, gridTop + topH, cellW, gridH - topH});
 
-  const std::array<OrthoView, 3> views = {orthoView(OrthoViewKind::Top, upAxis),
-                                          orthoView(OrthoViewKind::Front, upAxis),
-                                          orthoView(OrthoViewKind::Side, upAxis)};
+  const std::array<OrthoView, 3> views = {orthoView(OrthoViewKind::Top, frame),
+                                          orthoView(OrthoViewKind::Front, frame),
+                                          orthoView(OrthoViewKind::Side, frame)};
   const std::array<PixelRect, 3> panels = {topPanel, frontPanel, sidePanel};
-  const glm::dvec3 c = viewBounds.centre();
+  double scale = 1e300;
+  for (int k = 0; k < 3; ++k)
+    scale = std::min(scale, fitPixelsPerUnit(views[k], panels[k], viewBounds, kViewPadding));
   for (int k = 0; k < 3; ++k) {
+    const auto [lo, hi] = projectedBounds(views[k], viewBounds);
     layout.ortho[k].view = views[k];
     layout.ortho[k].panel = panels[k];
-    layout.ortho[k].pixelsPerUnit = fitPixelsPerUnit(views[k], panels[k], viewBounds, kViewPadding);
-    layout.ortho[k].worldCentre = {c[views[k].horizontalAxis], c[views[k].verticalAxis]};
+    layout.ortho[k].pixelsPerUnit = scale;
+    layout.ortho[k].viewCentre = 0.5 * (lo + hi);
   }
-  layout.perspective = fitPerspective(viewBounds, upAxis, perspectivePanel);
+  layout.perspective = fitPerspective(viewBounds, frame, perspectivePanel);
 
   layout.colorBar = {contentRight + 14.0, topPanel.y, 16.0, frontPanel.bottom() - topPanel.y};
   return layout;

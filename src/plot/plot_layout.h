@@ -14,9 +14,12 @@
 //   | curvature over time                               |    |
 //   +--------------------------------------------------+----+
 //
-// Each orthographic view is scaled to fit the view bounds into its panel at equal aspect
-// (fitPixelsPerUnit); the top and front views share their horizontal centre, the front and
-// side views their vertical one.
+// The three orthographic views share one scale, the largest at which each fits the view
+// bounds into its panel at equal aspect, and the top and front views share their horizontal
+// centre, the front and side views their vertical one: a point is in the same column in the
+// top and front views and in the same row in the front and side views, as in a technical
+// drawing. The two rows of views share the height so that this scale is as large as it can
+// be (a flat path gets a low bottom row).
 
 #include <array>
 #include <vector>
@@ -36,16 +39,17 @@ struct PathPlotLayout {
   PixelRect speedChart;
   PixelRect curvatureChart;
   Bounds3 viewBounds;
-  int upAxis = 2;
+  WorldFrame frame;
 };
 
 // Smallest and largest plot size, in pixels, each way.
 inline constexpr int kMinPlotSide = 480;
 inline constexpr int kMaxPlotSide = 16384;
 
-// Lays out a width x height plot of `viewBounds` (world space, as in plotViewBounds) with
-// the world up axis `upAxis` (0, 1 or 2).
-PathPlotLayout layoutPathPlot(int width, int height, const Bounds3& viewBounds, int upAxis);
+// Lays out a width x height plot of `viewBounds` (world space, as in plotViewBounds) in the
+// world frame `frame` (projection.h).
+PathPlotLayout layoutPathPlot(int width, int height, const Bounds3& viewBounds,
+                              const WorldFrame& frame);
 
 // What the views show: the path's own bounds (`pathBounds`: the curve, its control points,
 // the look-at point) padded by 6% of their largest extent, grown to take in the bounds of

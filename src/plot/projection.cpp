@@ -19,50 +19,77 @@ void Bounds3::add(const Bounds3& b) {
   add(b.hi);
 }
 
-int dominantAxis(const glm::dvec3& up) {
-  const glm::dvec3 a = glm::abs(up);
-  if (a.z >= a.x && a.z >= a.y) return 2;
-  return a.y >= a.x ? 1 : 0;
+glm::dvec3 SignedAxis::vector() const {
+  glm::dvec3 v(0.0);
+  v[axis] = sign;
+  return v;
 }
 
-OrthoView orthoView(OrthoViewKind kind, int upAxis) {
-  const int a = (upAxis + 1) % 3;
-  const int b = (upAxis + 2) % 3;
+std::string SignedAxis::name() const {
+  const char* names[] = {"x", "y", "z"};
+  return (sign < 0.0 ? "-" : "") + std::string(names[axis]);
+}
+
+namespace {
+
+// The signed axis along a x b, for signed coordinate axes a and b at right angles.
+SignedAxis crossAxes(const SignedAxis& a, const SignedAxis& b) {
+  const glm::dvec3 c = glm::cross(a.vector(), b.vector());
+  for (int axis = 0; axis < 3; ++axis)
+    if (c[axis] != 0.0) return {axis, c[axis] > 0.0 ? 1.0 : -1.0};
+  return {};
+}
+
+}  // namespace
+
+WorldFrame worldFrameFor(const glm::dvec3& cameraUp) {
+  const glm::dvec3 m = glm::abs(cameraUp);
+  const int k = m.z >= m.x && m.z >= m.y ? 2 : m.y >= m.x ? 1 : 0;
+  WorldFrame frame;
+  frame.up = {k, cameraUp[k] < 0.0 ? -1.0 : 1.0};
+  frame.a = {k == 0 ? 1 : 0, 1.0};
+  frame.b = crossAxes(frame.up, frame.a);
+  return frame;
+}
+
+OrthoView orthoView(OrthoViewKind kind, const WorldFrame& frame) {
+  OrthoView view;
+  view.kind = kind;
   switch (kind) {
     case OrthoViewKind::Top:
-      return {kind, a, b, "top"};
+      view.horizontal = frame.a;
+      view.vertical = frame.b;
+      view.name = "top";
+      break;
     case OrthoViewKind::Front:
-      return {kind, a, upAxis, "front"};
+      view.horizontal = frame.a;
+      view.vertical = frame.up;
+      view.name = "front";
+      break;
     case OrthoViewKind::Side:
+      view.horizontal = frame.b;
+      view.vertical = frame.up;
+      view.name = "side";
       break;
   }
-  return {OrthoViewKind::Side, b, upAxis, "side"};
-}
-
-const char* axisName(int axis) {
-  return axis == 0 ? "x" : axis == 1 ? "y" : "z";
-}
-
-glm::dvec2 OrthoMapping::toPixel(const glm::dvec3& world) const {
-  const glm::dvec2 c = panel.centre();
-  return {c.x + pixelsPerUnit * (world[view.horizontalAxis] - worldCentre.x),
-          c.y - pixelsPerUnit * (world[view.verticalAxis] - worldCentre.y)};
-}
-
-glm::dvec2 OrthoMapping::toWorld(const glm::dvec2& pixel) const {
-  const glm::dvec2 c = panel.centre();
-  return {worldCentre.x + (pixel.x - c.x) / pixelsPerUnit,
-          worldCentre.y - (pixel.y - c.y) / pixelsPerUnit};
+  view.towardViewer = crossAxes(view.horizontal, view.vertical);
+  return view;
 }
 
 glm::dvec2 OrthoMapping::horizontalRange() const {
   const double half = 0.5 * panel.width / pixelsPerUnit;
-  return {worldCentre.x - half, worldCentre.x + half};
+  return {viewCentre.x - half, viewCentre.x + half};
 }
 
 glm::dvec2 OrthoMapping::verticalRange() const {
   const double half = 0.5 * panel.height / pixelsPerUnit;
-  return {worldCentre.y - half, worldCentre.y + half};
+  return {viewCentre.y - half, viewCentre.y + half};
+}
+
+std::pair<glm::dvec2, glm::dvec2> projectedBounds(const OrthoView& view, const Bounds3& bounds) {
+  const double h0 = view.horizontal.of(bounds.lo), h1 = view.horizontal.of(bounds.hi);
+  const double v0 = view.vertical.of(bounds.lo), v1 = view.vertical.of(bounds.hi);
+  return {{std::min(h0, h1), std::min(v0, v1)}, {std::max(h0, h1), std::max(v0, v1)}};
 }
 
 double fitPixelsPerUnit(const OrthoView& view, const PixelRect& panel, const Bounds3& bounds,
@@ -70,8 +97,8 @@ double fitPixelsPerUnit(const OrthoView& view, const PixelRect& panel, const Bou
   const glm::dvec3 extent = bounds.extent();
   const double w = std::max(1.0, panel.width - 2.0 * padding);
   const double h = std::max(1.0, panel.height - 2.0 * padding);
-  const double eu = extent[view.horizontalAxis];
-  const double ev = extent[view.verticalAxis];
+  const double eu = extent[view.horizontal.axis];
+  const double ev = extent[view.vertical.axis];
   double scale = 1e300;
   if (eu > 0.0) scale = std::min(scale, w / eu);
   if (ev > 0.0) scale = std::min(scale, h / ev);
@@ -91,17 +118,12 @@ double PerspectiveMapping::depth(const glm::dvec3& world) const {
   return glm::dot(world - eye, forward);
 }
 
-PerspectiveMapping fitPerspective(const Bounds3& bounds, int upAxis, const PixelRect& panel,
-                                  double fovYDegrees) {
-  const int a = (upAxis + 1) % 3;
-  const int b = (upAxis + 2) % 3;
-  glm::dvec3 worldUp(0.0);
-  worldUp[upAxis] = 1.0;
-  glm::dvec3 from(0.0);  // from the target toward the eye
-  from[a] = 0.8;
-  from[b] = -1.0;
-  from[upAxis] = 0.75;
-  from = glm::normalize(from);
+PerspectiveMapping fitPerspective(const Bounds3& bounds, const WorldFrame& frame,
+                                  const PixelRect& panel, double fovYDegrees) {
+  const glm::dvec3 worldUp = frame.up.vector();
+  // From the target toward the eye: the front (-b), right (+a) and above.
+  const glm::dvec3 from =
+      glm::normalize(0.8 * frame.a.vector() - 1.0 * frame.b.vector() + 0.75 * worldUp);
 
   const double halfFov = 0.5 * fovYDegrees * M_PI / 180.0;
   const double radius = std::max(0.5 * glm::length(bounds.extent()), 1e-9);

@@ -19,7 +19,8 @@ bool overlap(const PixelRect& a, const PixelRect& b) {
 
 TEST(PlotLayout, PanelsFitThePictureWithoutOverlapping) {
   for (const auto& [w, h] : {std::pair{1600, 1200}, std::pair{480, 480}, std::pair{3000, 900}}) {
-    const PathPlotLayout layout = layoutPathPlot(w, h, box({0, 0, 0}, {10, 5, 2}), 2);
+    const PathPlotLayout layout =
+        layoutPathPlot(w, h, box({0, 0, 0}, {10, 5, 2}), worldFrameFor({0, 0, 1}));
     const PixelRect picture{0.0, 0.0, double(w), double(h)};
     std::vector<PixelRect> rects = {
         layout.title,          layout.legend,         layout.ortho[0].panel,
@@ -38,7 +39,8 @@ TEST(PlotLayout, PanelsFitThePictureWithoutOverlapping) {
 }
 
 TEST(PlotLayout, ViewsAreArrangedAsInAThirdAngleDrawing) {
-  const PathPlotLayout layout = layoutPathPlot(1600, 1200, box({0, 0, 0}, {10, 5, 2}), 2);
+  const PathPlotLayout layout =
+      layoutPathPlot(1600, 1200, box({0, 0, 0}, {10, 5, 2}), worldFrameFor({0, 0, 1}));
   const OrthoMapping& top = layout.ortho[0];
   const OrthoMapping& front = layout.ortho[1];
   const OrthoMapping& side = layout.ortho[2];
@@ -59,7 +61,7 @@ TEST(PlotLayout, ViewsAreArrangedAsInAThirdAngleDrawing) {
 
 TEST(PlotLayout, KnownWorldPointsMapIntoEachPanelAtEqualAspect) {
   const Bounds3 bounds = box({-2, 1, 0}, {8, 6, 3});
-  const PathPlotLayout layout = layoutPathPlot(1600, 1200, bounds, 2);
+  const PathPlotLayout layout = layoutPathPlot(1600, 1200, bounds, worldFrameFor({0, 0, 1}));
   const glm::dvec3 c = bounds.centre();
   for (const OrthoMapping& m : layout.ortho) {
     // The centre of the bounds at the centre of the panel.
@@ -68,33 +70,42 @@ TEST(PlotLayout, KnownWorldPointsMapIntoEachPanelAtEqualAspect) {
     EXPECT_NEAR(p.y, m.panel.centre().y, 1e-9) << m.view.name;
     // One unit along the horizontal axis and one along the vertical axis are the same number
     // of pixels (equal aspect), to the right and up.
-    glm::dvec3 h = c, v = c;
-    h[m.view.horizontalAxis] += 1.0;
-    v[m.view.verticalAxis] += 1.0;
+    const glm::dvec3 h = c + m.view.horizontal.vector();
+    const glm::dvec3 v = c + m.view.vertical.vector();
     const glm::dvec2 ph = m.toPixel(h) - p;
     const glm::dvec2 pv = m.toPixel(v) - p;
     EXPECT_NEAR(ph.x, -pv.y, 1e-9) << m.view.name;
     EXPECT_GT(ph.x, 0.0);
     EXPECT_NEAR(ph.y, 0.0, 1e-12);
     EXPECT_NEAR(pv.x, 0.0, 1e-12);
-    // Every corner of the bounds inside the panel, and the bounds fill it one way (to the
-    // padding of 12 pixels).
-    double fillX = 0.0, fillY = 0.0;
+    // Every corner of the bounds inside the panel (within the padding of 12 pixels).
     for (int k = 0; k < 8; ++k) {
       const glm::dvec3 corner(k & 1 ? bounds.hi.x : bounds.lo.x, k & 2 ? bounds.hi.y : bounds.lo.y,
                               k & 4 ? bounds.hi.z : bounds.lo.z);
       const glm::dvec2 q = m.toPixel(corner);
       EXPECT_TRUE(m.panel.inset(12.0 - 1e-9).contains(q)) << m.view.name << " corner " << k;
-      fillX = std::max(fillX, std::abs(q.x - p.x));
-      fillY = std::max(fillY, std::abs(q.y - p.y));
     }
-    EXPECT_TRUE(std::abs(fillX - (0.5 * m.panel.width - 12.0)) < 1e-9 ||
-                std::abs(fillY - (0.5 * m.panel.height - 12.0)) < 1e-9)
-        << m.view.name;
+  }
+  // One scale for all three views: the largest at which each fits, by hand. The bounds are
+  // 10 x 5 x 3; each panel fits (w - 24) / extent across and (h - 24) / extent up.
+  const auto fit = [](const PixelRect& r, double across, double up) {
+    return std::min((r.width - 24.0) / across, (r.height - 24.0) / up);
+  };
+  const double scale =
+      std::min({fit(layout.ortho[0].panel, 10.0, 5.0), fit(layout.ortho[1].panel, 10.0, 3.0),
+                fit(layout.ortho[2].panel, 5.0, 3.0)});
+  for (const OrthoMapping& m : layout.ortho) EXPECT_NEAR(m.pixelsPerUnit, scale, 1e-12);
+  // So a point lines up across the views: the same column in top and front, the same row in
+  // front and side.
+  for (const glm::dvec3& p :
+       {glm::dvec3(-2, 1, 0), glm::dvec3(7.5, 3.25, 2.0), glm::dvec3(0, 6, 3)}) {
+    EXPECT_NEAR(layout.ortho[0].toPixel(p).x, layout.ortho[1].toPixel(p).x, 1e-9);
+    EXPECT_NEAR(layout.ortho[1].toPixel(p).y, layout.ortho[2].toPixel(p).y, 1e-9);
   }
   // The front view: x = 8, z = 3 (the top-right corner of the bounds) by hand.
   const OrthoMapping& front = layout.ortho[1];
   const double s = front.pixelsPerUnit;
+  EXPECT_DOUBLE_EQ(s, scale);
   const glm::dvec2 q = front.toPixel({8.0, 0.0, 3.0});
   EXPECT_NEAR(q.x, front.panel.centre().x + s * (8.0 - 3.0), 1e-9);
   EXPECT_NEAR(q.y, front.panel.centre().y - s * (3.0 - 1.5), 1e-9);

@@ -13,52 +13,68 @@ void expectPixel(const glm::dvec2& actual, double x, double y, const char* what)
   EXPECT_NEAR(actual.y, y, 1e-9) << what;
 }
 
-TEST(OrthoView, AxesForEachUpAxis) {
-  // z up: top (x, y), front (x, z), side (y, z).
-  EXPECT_EQ(orthoView(OrthoViewKind::Top, 2).horizontalAxis, 0);
-  EXPECT_EQ(orthoView(OrthoViewKind::Top, 2).verticalAxis, 1);
-  EXPECT_EQ(orthoView(OrthoViewKind::Front, 2).horizontalAxis, 0);
-  EXPECT_EQ(orthoView(OrthoViewKind::Front, 2).verticalAxis, 2);
-  EXPECT_EQ(orthoView(OrthoViewKind::Side, 2).horizontalAxis, 1);
-  EXPECT_EQ(orthoView(OrthoViewKind::Side, 2).verticalAxis, 2);
-  // y up: (a, b, k) = (z, x, y) is right-handed: top shows z across and x up the page.
-  EXPECT_EQ(orthoView(OrthoViewKind::Top, 1).horizontalAxis, 2);
-  EXPECT_EQ(orthoView(OrthoViewKind::Top, 1).verticalAxis, 0);
-  EXPECT_EQ(orthoView(OrthoViewKind::Front, 1).verticalAxis, 1);
-  EXPECT_EQ(orthoView(OrthoViewKind::Side, 1).horizontalAxis, 0);
-  // Every view of every up axis: the two axes differ, and the top view is right-handed
-  // seen from above (horizontal x vertical = up).
-  for (int up = 0; up < 3; ++up) {
-    for (OrthoViewKind kind : {OrthoViewKind::Top, OrthoViewKind::Front, OrthoViewKind::Side}) {
-      const OrthoView v = orthoView(kind, up);
-      EXPECT_NE(v.horizontalAxis, v.verticalAxis);
-    }
-    const OrthoView top = orthoView(OrthoViewKind::Top, up);
-    glm::dvec3 h(0.0), v(0.0);
-    h[top.horizontalAxis] = 1.0;
-    v[top.verticalAxis] = 1.0;
-    EXPECT_EQ(glm::cross(h, v)[up], 1.0) << "up axis " << up;
+TEST(WorldFrame, UpIsTheClosestSignedAxisAndTheFrameIsRightHanded) {
+  // z up: (x, y, z).
+  WorldFrame z = worldFrameFor({0.1, 0.2, 0.9});
+  EXPECT_EQ(z.a.name(), "x");
+  EXPECT_EQ(z.b.name(), "y");
+  EXPECT_EQ(z.up.name(), "z");
+  // y up: (x, -z, y), so the front view (a right, up up) is x right, y up, looking along -z.
+  WorldFrame y = worldFrameFor({0.0, 1.0, 0.2});
+  EXPECT_EQ(y.a.name(), "x");
+  EXPECT_EQ(y.b.name(), "-z");
+  EXPECT_EQ(y.up.name(), "y");
+  // Upside down: -z up.
+  WorldFrame down = worldFrameFor({0.0, 0.1, -2.0});
+  EXPECT_EQ(down.up.name(), "-z");
+  EXPECT_EQ(down.a.name(), "x");
+  EXPECT_EQ(down.b.name(), "-y");
+  EXPECT_EQ(worldFrameFor({3.0, 0.0, 0.0}).a.name(), "y");
+  for (const glm::dvec3& up : {glm::dvec3(0, 0, 1), glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0),
+                               glm::dvec3(0, 0, -1), glm::dvec3(0, -1, 0), glm::dvec3(-1, 0, 0)}) {
+    const WorldFrame f = worldFrameFor(up);
+    EXPECT_EQ(glm::cross(f.a.vector(), f.b.vector()), f.up.vector());
+    EXPECT_EQ(f.up.vector(), up);
+    EXPECT_EQ(f.point(1.0, 2.0, 3.0), f.a.vector() + 2.0 * f.b.vector() + 3.0 * f.up.vector());
   }
-  EXPECT_EQ(dominantAxis({0.1, 0.2, 0.9}), 2);
-  EXPECT_EQ(dominantAxis({0.0, -1.0, 0.2}), 1);
-  EXPECT_EQ(dominantAxis({3.0, 0.0, 0.0}), 0);
+}
+
+TEST(OrthoView, AxesOfEachViewForZUpAndYUp) {
+  const WorldFrame z = worldFrameFor({0, 0, 1});
+  const OrthoView top = orthoView(OrthoViewKind::Top, z);
+  const OrthoView front = orthoView(OrthoViewKind::Front, z);
+  const OrthoView side = orthoView(OrthoViewKind::Side, z);
+  EXPECT_EQ(top.horizontal.name() + top.vertical.name(), "xy");
+  EXPECT_EQ(top.towardViewer.name(), "z") << "top looks down";
+  EXPECT_EQ(front.horizontal.name() + front.vertical.name(), "xz");
+  EXPECT_EQ(front.towardViewer.name(), "-y") << "front looks along +y";
+  EXPECT_EQ(side.horizontal.name() + side.vertical.name(), "yz");
+  EXPECT_EQ(side.towardViewer.name(), "x") << "side looks along -x";
+  // y up: front shows x right and y up, looking along -z (from +z); top looks down -y.
+  const WorldFrame y = worldFrameFor({0, 1, 0});
+  const OrthoView yFront = orthoView(OrthoViewKind::Front, y);
+  EXPECT_EQ(yFront.horizontal.name() + yFront.vertical.name(), "xy");
+  EXPECT_EQ(yFront.towardViewer.name(), "z");
+  EXPECT_EQ(orthoView(OrthoViewKind::Top, y).towardViewer.name(), "y");
+  // Every view: right x up = toward the viewer (a right-handed screen).
+  for (OrthoViewKind kind : {OrthoViewKind::Top, OrthoViewKind::Front, OrthoViewKind::Side}) {
+    const OrthoView v = orthoView(kind, y);
+    EXPECT_EQ(glm::cross(v.horizontal.vector(), v.vertical.vector()), v.towardViewer.vector());
+  }
 }
 
 TEST(OrthoMapping, KnownPointsLandOnHandComputedPixels) {
   // A 400 x 300 panel at (100, 50), 20 pixels per unit, world (2, 1) at its centre (300, 200).
   OrthoMapping m;
-  m.view = orthoView(OrthoViewKind::Front, 2);  // x across, z up
+  m.view = orthoView(OrthoViewKind::Front, worldFrameFor({0, 0, 1}));  // x across, z up
   m.panel = {100.0, 50.0, 400.0, 300.0};
-  m.worldCentre = {2.0, 1.0};
+  m.viewCentre = {2.0, 1.0};
   m.pixelsPerUnit = 20.0;
   expectPixel(m.toPixel({2.0, 99.0, 1.0}), 300.0, 200.0, "the centre (y is the depth)");
   expectPixel(m.toPixel({3.0, 0.0, 1.0}), 320.0, 200.0, "one unit along +x is 20 px right");
   expectPixel(m.toPixel({2.0, 0.0, 2.5}), 300.0, 170.0, "1.5 units up is 30 px up");
   expectPixel(m.toPixel({-8.0, 0.0, 8.5}), 100.0, 50.0, "the top-left corner");
   expectPixel(m.toPixel({12.0, 0.0, -6.5}), 500.0, 350.0, "the bottom-right corner");
-  const glm::dvec2 back = m.toWorld({320.0, 170.0});
-  EXPECT_NEAR(back.x, 3.0, 1e-12);
-  EXPECT_NEAR(back.y, 2.5, 1e-12);
   EXPECT_NEAR(m.horizontalRange().x, -8.0, 1e-12);
   EXPECT_NEAR(m.horizontalRange().y, 12.0, 1e-12);
   EXPECT_NEAR(m.verticalRange().x, -6.5, 1e-12);
@@ -66,7 +82,7 @@ TEST(OrthoMapping, KnownPointsLandOnHandComputedPixels) {
 }
 
 TEST(OrthoMapping, FitKeepsEqualAspectAndTheLimitingSide) {
-  const OrthoView top = orthoView(OrthoViewKind::Top, 2);
+  const OrthoView top = orthoView(OrthoViewKind::Top, worldFrameFor({0, 0, 1}));
   Bounds3 b;
   b.add({0.0, 0.0, 0.0});
   b.add({10.0, 2.0, 1.0});
@@ -78,6 +94,16 @@ TEST(OrthoMapping, FitKeepsEqualAspectAndTheLimitingSide) {
   Bounds3 point;
   point.add({1.0, 1.0, 1.0});
   EXPECT_DOUBLE_EQ(fitPixelsPerUnit(top, {0.0, 0.0, 100.0, 100.0}, point, 10.0), 1.0);
+}
+
+TEST(OrthoMapping, NegativeUpFlipsTheVerticalAxis) {
+  // -z up: in the front view a point with a lower z is higher on the page.
+  OrthoMapping m;
+  m.view = orthoView(OrthoViewKind::Front, worldFrameFor({0, 0, -1}));
+  m.panel = {0.0, 0.0, 200.0, 200.0};
+  m.pixelsPerUnit = 10.0;
+  EXPECT_LT(m.toPixel({0.0, 0.0, -1.0}).y, m.toPixel({0.0, 0.0, 1.0}).y);
+  expectPixel(m.toPixel({0.0, 0.0, -1.0}), 100.0, 90.0, "z = -1 is 1 unit up");
 }
 
 TEST(PerspectiveMapping, PinholeProjectionByHand) {
@@ -102,7 +128,7 @@ TEST(PerspectiveMapping, FittedViewShowsTheWholeBoundsFromFrontRightAbove) {
   b.add({-5.0, 2.0, 0.0});
   b.add({15.0, 9.0, 4.0});
   const PixelRect panel{50.0, 80.0, 600.0, 400.0};
-  const PerspectiveMapping m = fitPerspective(b, 2, panel);
+  const PerspectiveMapping m = fitPerspective(b, worldFrameFor({0, 0, 1}), panel);
   // The centre of the bounds is at the centre of the panel.
   const glm::dvec2 c = *m.toPixel(b.centre());
   EXPECT_NEAR(c.x, panel.centre().x, 1e-9);
