@@ -8,8 +8,8 @@
 #include "app/commands.h"
 #include "parse/path_loader.h"
 #include "parse/scene_loader.h"
-#include "plot/canvas.h"
 #include "plot/path_plot.h"
+#include "plot/plot_format.h"
 
 namespace flypath::app {
 

@@ -15,8 +15,8 @@
 #include "image/tone_map.h"
 #include "parse/path_loader.h"
 #include "parse/scene_loader.h"
-#include "plot/canvas.h"
 #include "plot/contact_sheet.h"
+#include "plot/plot_format.h"
 #include "render/renderer.h"
 #include "sequence/frame_list.h"
 

@@ -41,7 +41,7 @@ PlotFormat plotFormatFromPath(const std::string& path) {
 }
 
 Canvas::Canvas(PlotFormat format, int width, int height, const std::string& title)
-    : format_(format), width_(width), height_(height) {
+    : format_(format) {
   switch (format) {
     case PlotFormat::Png:
       surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
@@ -54,6 +54,11 @@ Canvas::Canvas(PlotFormat format, int width, int height, const std::string& titl
       surface_ = cairo_pdf_surface_create_for_stream(appendToString, &bytes_, width, height);
       cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_TITLE, title.c_str());
       cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATOR, "flypath");
+      // Cairo would write the current time: fixed dates make the same plot the same file
+      // (EXR frames carry a fixed capture date for the same reason).
+      cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE,
+                                     "1970-01-01T00:00:00Z");
+      cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_MOD_DATE, "1970-01-01T00:00:00Z");
       break;
   }
   check(cairo_surface_status(surface_), "creating the drawing surface");
@@ -119,7 +124,6 @@ void drawText(cairo_t* cr, const std::string& text, glm::dvec2 at, const TextSty
   // share a baseline whatever their letters.
   if (v == VAlign::Top) y += font.ascent;
   if (v == VAlign::Middle) y += 0.5 * (font.ascent - font.descent);
-  if (v == VAlign::Bottom) y -= font.descent;
   setColor(cr, style.color);
   cairo_move_to(cr, x, y);
   cairo_show_text(cr, text.c_str());

@@ -8,16 +8,12 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "plot/plot_format.h"
+
 typedef struct _cairo cairo_t;
 typedef struct _cairo_surface cairo_surface_t;
 
 namespace flypath::plot {
-
-enum class PlotFormat { Png, Svg, Pdf };
-
-// The format of a picture file by its extension, case-insensitive: .png, .svg or .pdf.
-// Throws Error located at `path` for anything else.
-PlotFormat plotFormatFromPath(const std::string& path);
 
 class Canvas {
  public:
@@ -28,9 +24,6 @@ class Canvas {
   Canvas& operator=(const Canvas&) = delete;
 
   cairo_t* context() const { return cr_; }
-  PlotFormat format() const { return format_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
 
   // Ends the drawing and returns the encoded file. Throws IoError with Cairo's message if
   // drawing or encoding failed (out of memory).
@@ -38,8 +31,6 @@ class Canvas {
 
  private:
   PlotFormat format_;
-  int width_;
-  int height_;
   std::string bytes_;
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
@@ -50,7 +41,7 @@ class Canvas {
 void writeFileWhole(const std::string& path, const std::string& bytes);
 
 enum class HAlign { Left, Centre, Right };
-enum class VAlign { Top, Middle, Baseline, Bottom };
+enum class VAlign { Top, Middle, Baseline };
 
 struct TextStyle {
   double size = 11.0;

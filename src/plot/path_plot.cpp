@@ -38,6 +38,18 @@ constexpr double kCurveWidth = 2.6;
 
 const char* const kAxisNames[] = {"x", "y", "z"};
 
+// A measured value for a label: 3 significant digits below 1000, whole numbers above, never
+// an exponent for an ordinary size ("1e+03 s").
+std::string quantity(double value) {
+  if (std::abs(value) >= 1000.0 && std::abs(value) < 1e15) return fmt::format("{:.0f}", value);
+  return fmt::format("{:.3g}", value);
+}
+
+// "1 frame", "3 frames".
+std::string count(size_t n, const char* noun) {
+  return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s");
+}
+
 // A panel's projection: a pixel, or nothing for a point the view cannot show (behind the
 // perspective camera).
 using Project = std::function<std::optional<glm::dvec2>(const glm::dvec3&)>;
@@ -105,10 +117,11 @@ PlotData preparePlot(const PathPlotInput& input, const PathPlotOptions& options)
   data.speedHi = sampled.summary.maxSpeed;
   data.gazeEvery = gazeStep(options, sampled.summary.frameCount);
   data.tickEvery = tickStep(options, sampled.summary.frameCount);
-  const Bounds3 view = plotViewBounds(pathBounds(input, data.samples), data.objectBounds);
+  const Bounds3 ownBounds = pathBounds(input, data.samples);
+  const Bounds3 view = plotViewBounds(ownBounds, data.objectBounds);
   data.layout =
       layoutPathPlot(options.width, options.height, view, worldFrameFor(path.camera.worldUp));
-  const glm::dvec3 extent = pathBounds(input, data.samples).extent();
+  const glm::dvec3 extent = ownBounds.extent();
   data.glyphLength = 0.09 * std::max({extent.x, extent.y, extent.z, 1e-9});
   return data;
 }
@@ -364,10 +377,27 @@ void drawObjectBounds(cairo_t* cr, const PanelView& view, const PlotData& data) 
   cairo_restore(cr);
 }
 
+// The names the scene file gives its objects (not the "objects[3]" of unnamed ones), at the
+// bounds' top-left corner in an orthographic view.
+void drawObjectNames(cairo_t* cr, const OrthoMapping& m, const PlotData& data,
+                     LabelPlacer& labels) {
+  const TextStyle style{9.5, false, kMutedInk};
+  for (size_t k = 0; k < data.objectBounds.size(); ++k) {
+    const std::string& name = data.input.objects[k].name;
+    const Bounds3& b = data.objectBounds[k];
+    if (b.empty() || name.empty() || name.rfind("objects[", 0) == 0) continue;
+    const auto [lo, hi] = projectedBounds(m.view, b);
+    const glm::dvec2 at(m.pixelX(lo.x) + 2.0, m.pixelY(hi.y) - 3.0);
+    if (m.panel.contains(at) &&
+        labels.place(labelBox(cr, name, at, style, HAlign::Left, VAlign::Baseline)))
+      drawText(cr, name, at, style);
+  }
+}
+
 // ---- the path ----
 
 void drawControlPolygon(cairo_t* cr, const Project& project, const PlotData& data,
-                        bool labelWeights) {
+                        bool labelWeights, LabelPlacer& labels) {
   cairo_save(cr);
   const double dash[] = {5.0, 3.0};
   cairo_set_dash(cr, dash, 2, 0.0);
@@ -405,9 +435,12 @@ void drawControlPolygon(cairo_t* cr, const Project& project, const PlotData& dat
     setColor(cr, kControl);
     cairo_set_line_width(cr, 1.1);
     cairo_stroke(cr);
-    if (labelWeights && uneven)
-      drawText(cr, fmt::format("w {:.3g}", data.weights[k]), *q + glm::dvec2(radius + 2.0, -3.0),
-               kTickText);
+    if (labelWeights && uneven) {
+      const std::string text = fmt::format("w {:.3g}", data.weights[k]);
+      const glm::dvec2 at = *q + glm::dvec2(radius + 2.0, -3.0);
+      if (labels.place(labelBox(cr, text, at, kTickText, HAlign::Left, VAlign::Baseline)))
+        drawText(cr, text, at, kTickText);
+    }
   }
 }
 
@@ -597,28 +630,40 @@ void drawFrustums(cairo_t* cr, const Project& project, const PlotData& data) {
   }
 }
 
+// Where "start" and "end" go: beside their markers, or one "start / end" where they meet (a
+// closed path).
+std::vector<std::pair<glm::dvec2, std::string>> startEndLabels(const Project& project,
+                                                               const PlotData& data) {
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  const auto start = project(frames.front().position);
+  const auto end = project(frames.back().position);
+  const glm::dvec2 offset(9.0, -9.0);
+  if (start && end && glm::length(*start - *end) < 14.0) return {{*start + offset, "start / end"}};
+  std::vector<std::pair<glm::dvec2, std::string>> labels;
+  if (start) labels.push_back({*start + offset, "start"});
+  if (end) labels.push_back({*end + offset, "end"});
+  return labels;
+}
+
 void drawMarkers(cairo_t* cr, const Project& project, const PlotData& data) {
   const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
   const path::PathSummary& summary = data.input.sampled->summary;
-  for (const glm::dvec3& k : data.knots)
-    if (const auto q = project(k)) diamond(cr, *q, 4.0, kInk);
-  for (int f : summary.velocityFallbackFrames)
-    if (const auto q = project(frames[static_cast<size_t>(f)].position))
-      ring(cr, *q, 7.0, kFallback, 2.0);
-  for (int f : summary.gazeJumpFrames)
-    if (const auto q = project(frames[static_cast<size_t>(f)].position))
-      cross(cr, *q, 6.0, kGaze, 2.0);
-
-  if (const auto start = project(frames.front().position)) {
-    ring(cr, *start, 5.5, kInk, 1.8);
-    drawText(cr, "start", *start + glm::dvec2(8.0, -8.0), kLabelText);
-  }
   if (const auto end = project(frames.back().position)) {
     cairo_rectangle(cr, end->x - 4.5, end->y - 4.5, 9.0, 9.0);
     setColor(cr, kInk);
     cairo_fill(cr);
-    drawText(cr, "end", *end + glm::dvec2(8.0, -8.0), kLabelText);
   }
+  // The start ring over the end square, so a closed path shows both; the highlights over both.
+  if (const auto start = project(frames.front().position)) ring(cr, *start, 5.5, kInk, 1.8);
+  for (const glm::dvec3& k : data.knots)
+    if (const auto q = project(k)) diamond(cr, *q, 4.0, kInk);
+  for (int f : summary.velocityFallbackFrames)
+    if (const auto q = project(frames[static_cast<size_t>(f)].position))
+      ring(cr, *q, 8.0, kFallback, 2.0);
+  for (int f : summary.gazeJumpFrames)
+    if (const auto q = project(frames[static_cast<size_t>(f)].position))
+      cross(cr, *q, 6.0, kGaze, 2.0);
+  for (const auto& [at, text] : startEndLabels(project, data)) drawText(cr, text, at, kLabelText);
   if (const auto& lookAt = data.input.path->camera.lookAt) {
     if (const auto q = project(*lookAt)) {
       ring(cr, *q, 6.0, kLookAt, 1.6);
@@ -687,22 +732,22 @@ void drawPanelTitle(cairo_t* cr, const PixelRect& r, const std::string& title,
   drawText(cr, detail, {r.x + textWidth(cr, title, kPanelTitle) + 8.0, r.y - 7.0}, kTickText);
 }
 
-// What every view draws over its background, back to front.
-void drawPathLayers(cairo_t* cr, const PanelView& view, const PlotData& data, bool ortho,
-                    bool labelWeights) {
+// What every view draws over its background, back to front; `ortho` is the orthographic
+// view's mapping, or null for the perspective view.
+void drawPathLayers(cairo_t* cr, const PanelView& view, const PlotData& data,
+                    const OrthoMapping* ortho) {
+  const bool labelWeights = ortho && ortho->view.kind == OrthoViewKind::Top;
   const Project& project = view.project;
   drawObjectBounds(cr, view, data);
-  drawControlPolygon(cr, project, data, labelWeights);
+  // The start and end labels (drawMarkers) are placed first; weights and frame numbers fill
+  // in around them.
+  LabelPlacer labels;
+  for (const auto& [at, text] : startEndLabels(project, data))
+    labels.place(labelBox(cr, text, at, kLabelText, HAlign::Left, VAlign::Baseline));
+  if (ortho) drawObjectNames(cr, *ortho, data, labels);
+  drawControlPolygon(cr, project, data, labelWeights, labels);
   drawNearVerticalStretches(cr, project, data);
   drawCurve(cr, project, data);
-  // The start and end labels (drawMarkers) come first; frame numbers fill in around them.
-  LabelPlacer labels;
-  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
-  for (const auto* frame : {&frames.front(), &frames.back()})
-    if (const auto q = project(frame->position))
-      labels.place(labelBox(cr, frame == &frames.front() ? "start" : "end",
-                            *q + glm::dvec2(8.0, -8.0), kLabelText, HAlign::Left,
-                            VAlign::Baseline));
   drawFrameTicks(cr, project, data, labels);
   if (ortho)
     drawGazeGlyphs(cr, project, data);
@@ -723,7 +768,7 @@ void drawOrthoPanel(cairo_t* cr, const OrthoMapping& m, const PlotData& data) {
   drawOrthoGrid(cr, m, h, v);
   const PanelView view = orthoPanelView(m);
   drawSceneLayer(cr, r, view, data);
-  drawPathLayers(cr, view, data, /*ortho=*/true, m.view.kind == OrthoViewKind::Top);
+  drawPathLayers(cr, view, data, &m);
   cairo_restore(cr);
   drawOrthoTickLabels(cr, m, h, v);
   drawPanelFrame(cr, r);
@@ -779,7 +824,7 @@ void drawPerspectivePanel(cairo_t* cr, const PlotData& data) {
   drawPerspectiveGround(cr, perspectivePanelView(m), data);
   const PanelView view = perspectivePanelView(m);
   drawSceneLayer(cr, r, view, data);
-  drawPathLayers(cr, view, data, /*ortho=*/false, false);
+  drawPathLayers(cr, view, data, nullptr);
   drawAxisTriad(cr, m);
   cairo_restore(cr);
   drawPanelFrame(cr, r);
@@ -861,7 +906,10 @@ void drawStripChart(cairo_t* cr, const PixelRect& r, const ChartSeries& series,
   auto xOf = [&](double time) { return r.x + time / duration * r.width; };
   auto yOf = [&](double v) { return r.bottom() - std::min(v, top) / top * r.height; };
   const Ticks tt = niceTicks(0.0, duration, std::max(2, static_cast<int>(r.width / 90.0)));
-  const Ticks tv = niceTicks(0.0, top, std::max(2, static_cast<int>(r.height / 28.0)));
+  // At least two ticks, so the axis has a scale (a step just above `top` would leave "0").
+  Ticks tv = niceTicks(0.0, top, std::max(2, static_cast<int>(r.height / 28.0)));
+  for (int target = 3; tv.values.size() < 2 && target < 20; ++target)
+    tv = niceTicks(0.0, top, target);
   cairo_save(cr);
   clipTo(cr, r);
   for (double t : tt.values) strokeLine(cr, {xOf(t), r.y}, {xOf(t), r.bottom()}, kGridLine, 1.0);
@@ -878,6 +926,10 @@ void drawStripChart(cairo_t* cr, const PixelRect& r, const ChartSeries& series,
   for (int f : summary.velocityFallbackFrames) {
     const double x = xOf(frames[static_cast<size_t>(f)].timeSeconds);
     strokeLine(cr, {x, r.y}, {x, r.bottom()}, kFallback, 2.0);
+  }
+  for (int f : summary.gazeJumpFrames) {
+    const double x = xOf(frames[static_cast<size_t>(f)].timeSeconds);
+    cross(cr, {x, r.y + 6.0}, 4.0, kGaze, 1.6);
   }
   if (series.colouredBySpeed) {
     std::vector<std::optional<glm::dvec2>> pixels;
@@ -948,10 +1000,11 @@ void drawTitle(cairo_t* cr, const PlotData& data) {
   if (path.easing != path::Easing::None)
     timing += fmt::format(", ease {}", path::easingName(path.easing));
   drawText(cr,
-           fmt::format("{}  |  length {:.4g} units  |  {:.3g} s at {:g} fps  |  {} frames  |  "
-                       "{}  |  speed {:.3g} ... {:.3g} units/s  |  fov {:g} deg",
-                       curveDescription(path), s.length, s.durationSeconds, s.fps, s.frameCount,
-                       timing, s.minSpeed, s.maxSpeed, path.camera.fovYDegrees),
+           fmt::format("{}  |  length {} units  |  {} s at {:g} fps  |  {}  |  {}  |  speed {} ... "
+                       "{} units/s  |  fov {:g} deg",
+                       curveDescription(path), quantity(s.length), quantity(s.durationSeconds),
+                       s.fps, count(size_t(s.frameCount), "frame"), timing, quantity(s.minSpeed),
+                       quantity(s.maxSpeed), path.camera.fovYDegrees),
            {r.x, r.y + 28.0}, TextStyle{12.0, false, kInk}, HAlign::Left, VAlign::Top);
 }
 
@@ -1003,24 +1056,24 @@ void drawLegend(cairo_t* cr, const PlotData& data) {
                        cairo_fill(cr);
                      },
                      "up"});
+  entries.push_back({[&](glm::dvec2 c) { ring(cr, c, 5.0, kFallback, 2.0); },
+                     "vanishing velocity: " + count(s.velocityFallbackFrames.size(), "frame")});
   entries.push_back(
-      {[&](glm::dvec2 c) { ring(cr, c, 5.0, kFallback, 2.0); },
-       fmt::format("vanishing velocity: {} frames", s.velocityFallbackFrames.size())});
-  entries.push_back({[&](glm::dvec2 c) {
-                       strokeLine(cr, c - glm::dvec2(9.0, 0.0), c + glm::dvec2(9.0, 0.0),
-                                  kNearVertical, 8.0, 0.55);
-                     },
-                     fmt::format("near vertical: {} frames", s.nearVerticalFrames.size())});
+      {[&](glm::dvec2 c) {
+         strokeLine(cr, c - glm::dvec2(9.0, 0.0), c + glm::dvec2(9.0, 0.0), kNearVertical, 8.0,
+                    0.55);
+       },
+       "up not level (near vertical): " + count(s.nearVerticalFrames.size(), "frame")});
   if (!s.gazeJumpFrames.empty())
     entries.push_back({[&](glm::dvec2 c) { cross(cr, c, 4.5, kGaze, 2.0); },
-                       fmt::format("gaze jumps: {} frames", s.gazeJumpFrames.size())});
+                       "gaze jumps: " + count(s.gazeJumpFrames.size(), "frame")});
   if (!data.input.objects.empty())
     entries.push_back({[&](glm::dvec2 c) {
                          cairo_rectangle(cr, c.x - 9.0, c.y - 5.0, 18.0, 10.0);
                          setColor(cr, kSceneFill);
                          cairo_fill(cr);
                        },
-                       fmt::format("scene: {} objects", data.input.objects.size())});
+                       "scene: " + count(data.input.objects.size(), "object")});
 
   // One row; the text shrinks until it fits.
   double size = 11.0;
