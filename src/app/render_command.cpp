@@ -102,6 +102,8 @@ void runRender(const RenderCommandOptions& options) {
   renderOptions.maxBounces = options.bounces;
   renderOptions.threads = options.threads;
   const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
+  // PNG, JPEG and TIFF frames are exposed by the scene's render.exposure (in stops).
+  writeOptions.toneMap.exposureStops = description.render.exposure;
   int width = description.render.width;
   int height = description.render.height;
   if (!options.size.empty())

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
@@ -176,6 +177,37 @@ TEST_F(RenderCommand, BadOptionsExitWith2BeforeAnyWork) {
                            (root_ / "path.yaml").string(), "-o", (work_ / "f.png").string()});
   EXPECT_EQ(r.status, 2) << describe(r);
   EXPECT_TRUE(contents(work_).empty());
+}
+
+// The mean 8-bit value of a picture's colour channels, through OpenImageIO.
+double meanValue(const fs::path& file) {
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) return -1.0;
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<unsigned char> pixels(size_t(spec.width) * spec.height * spec.nchannels);
+  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
+  double sum = 0.0;
+  for (size_t k = 0; k < pixels.size(); ++k)
+    if (int(k % size_t(spec.nchannels)) < 3) sum += pixels[k];
+  return sum / (double(pixels.size()) * 3.0 / spec.nchannels);
+}
+
+TEST_F(RenderCommand, PngFramesAreExposedByTheScenesExposure) {
+  std::string darker = kScene;
+  darker.replace(darker.find("render: {"), 9, "render: {exposure: -2, ");
+  writeFile(root_ / "darker.yaml", darker);
+  ASSERT_EQ(render(work_ / "plain", {"--frames", "0"}).status, 0);
+  fs::create_directories(work_ / "darker");
+  const RunResult r =
+      run({"render", (root_ / "darker.yaml").string(), (root_ / "path.yaml").string(), "-o",
+           (work_ / "darker" / "f_###.png").string(), "-q", "--frames", "0"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  const double plain = meanValue(work_ / "plain" / "f_000.png");
+  const double exposed = meanValue(work_ / "darker" / "f_000.png");
+  ASSERT_GT(plain, 0.0);
+  // -2 stops is a quarter of the radiance; through the filmic curve and sRGB, clearly darker
+  // (before the fix the two frames were identical).
+  EXPECT_LT(exposed, plain * 0.8) << "plain " << plain << ", exposed " << exposed;
 }
 
 }  // namespace
