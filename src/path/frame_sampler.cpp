@@ -58,6 +58,25 @@ struct Progress {
 
 }  // namespace
 
+PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLength, double x) {
+  const spline::ParamRange domain = path.curve.domain();
+  const double length = arcLength.length();
+  x = std::clamp(x, 0.0, 1.0);
+  const double eased = ease(path.easing, x);
+  const double slope = easeSlope(path.easing, x) / path.durationSeconds();  // d(eased)/dtime
+  PathMotion motion;
+  if (path.timing == Timing::ArcLength) {
+    motion.s = x >= 1.0 ? length : eased * length;
+    motion.t = x >= 1.0 ? domain.end : arcLength.parameterAt(motion.s);
+    motion.speed = length * slope;
+  } else {
+    motion.t = x >= 1.0 ? domain.end : domain.begin + eased * domain.length();
+    motion.s = arcLength.arcLengthAt(motion.t);
+    motion.speed = glm::length(path.curve.evaluate(motion.t, 1).first) * domain.length() * slope;
+  }
+  return motion;
+}
+
 SampledPath samplePath(const CameraPath& path) {
   const PathCurve& curve = path.curve;
   const spline::ParamRange domain = curve.domain();
@@ -90,20 +109,13 @@ SampledPath samplePath(const CameraPath& path) {
     frame.timeSeconds = f / path.fps;
     // Progress x in [0, 1], exact at both ends.
     const double x = (f == frameCount - 1) ? 1.0 : static_cast<double>(f) / (frameCount - 1);
-    const double eased = ease(path.easing, x);
-    const double slope = easeSlope(path.easing, x) / duration;  // d(eased)/dtime
-    if (path.timing == Timing::ArcLength) {
-      frame.s = (f == frameCount - 1) ? length : eased * length;
-      frame.t = (f == frameCount - 1) ? domain.end : arcLength.parameterAt(frame.s);
-    } else {
-      frame.t = (f == frameCount - 1) ? domain.end : domain.begin + eased * domain.length();
-      frame.s = arcLength.arcLengthAt(frame.t);
-    }
+    const PathMotion motion = motionAt(path, arcLength, x);
+    frame.t = motion.t;
+    frame.s = motion.s;
+    frame.speed = motion.speed;
     const spline::CurveDerivatives d = curve.evaluate(frame.t, 1, &spanHint);
     frame.position = d.position;
     const double curveSpeed = glm::length(d.first);  // |dp/dt|
-    frame.speed = path.timing == Timing::ArcLength ? length * slope
-                                                   : curveSpeed * domain.length() * slope;
 
     // Gaze.
     if (path.camera.lookAt) {
@@ -144,7 +156,8 @@ SampledPath samplePath(const CameraPath& path) {
     // reverses), carrying up through the turn would tip the camera over, so it starts level
     // again, as on the first frame.
     const bool cusp = f > 0 && glm::dot(previousGaze, frame.gaze) < 0.0;
-    if (f > 0 && glm::dot(previousGaze, frame.gaze) < std::cos(kGazeJumpDegrees * std::numbers::pi / 180.0))
+    if (f > 0 &&
+        glm::dot(previousGaze, frame.gaze) < std::cos(kGazeJumpDegrees * std::numbers::pi / 180.0))
       result.summary.gazeJumpFrames.push_back(f);
     glm::dvec3 up = (f == 0 || cusp) ? initialUp(frame.gaze, path.camera.worldUp)
                                      : carryUp(previousGaze, previousUp, frame.gaze);

@@ -33,6 +33,18 @@ struct SampledPath {
   PathSummary summary;
 };
 
+// Where the camera is at progress x = time / duration in [0, 1] (frame f is at x =
+// f / (frameCount-1)), by the path's timing and easing: eased progress e(x), then arc length
+// s = e(x) length and t by the arc-length inverse (arc-length timing) or t = begin + e(x)
+// (end - begin) and s its arc length (parameter timing); x = 1 is exactly the end. `speed` is
+// |dp/dtime| in units per second. `arcLength` is path.curve.arcLengthTable().
+struct PathMotion {
+  double t = 0.0;
+  double s = 0.0;
+  double speed = 0.0;
+};
+PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLength, double x);
+
 // Samples every frame of `path`. Timing: frame f has progress x = f / (frameCount-1), eased
 // to e(x); arc-length timing puts it at s = e(x) length (t by the arc-length inverse),
 // parameter timing at t = begin + e(x) (end - begin).

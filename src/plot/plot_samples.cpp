@@ -26,19 +26,27 @@ std::vector<CurveSample> sampleForPlot(const path::CameraPath& path,
   if (frames.empty()) return samples;
   const int gaps = static_cast<int>(frames.size()) - 1;
   const int perGap = gaps > 0 ? std::max(1, (minCount + gaps - 1) / gaps) : 1;
+  const spline::ArcLengthTable arcLength = path.curve.arcLengthTable();
   samples.reserve(static_cast<size_t>(gaps * perGap + 1));
   for (size_t f = 0; f < frames.size(); ++f) {
-    const path::CameraFrame& a = frames[f];
     const int steps = f + 1 < frames.size() ? perGap : 1;
     for (int k = 0; k < steps; ++k) {
-      const double u = static_cast<double>(k) / perGap;
-      const path::CameraFrame& b = f + 1 < frames.size() ? frames[f + 1] : a;
       CurveSample s;
-      s.t = a.t + u * (b.t - a.t);
-      s.timeSeconds = a.timeSeconds + u * (b.timeSeconds - a.timeSeconds);
-      s.speed = a.speed + u * (b.speed - a.speed);
-      // Frames keep their own sampled positions; in between, the curve itself.
-      s.position = k == 0 ? a.position : path.curve.evaluate(s.t, 0).position;
+      if (k == 0) {
+        // The frame itself, as sampled.
+        s.timeSeconds = frames[f].timeSeconds;
+        s.t = frames[f].t;
+        s.position = frames[f].position;
+        s.speed = frames[f].speed;
+      } else {
+        // Between frames, the motion at that time exactly (timing, easing, arc length).
+        const double x = (static_cast<double>(f) + static_cast<double>(k) / perGap) / gaps;
+        const path::PathMotion motion = path::motionAt(path, arcLength, x);
+        s.timeSeconds = x * path.durationSeconds();
+        s.t = motion.t;
+        s.position = path.curve.evaluate(s.t, 0).position;
+        s.speed = motion.speed;
+      }
       s.curvature = curvatureAt(path.curve, s.t);
       samples.push_back(s);
     }

@@ -16,15 +16,15 @@ struct CurveSample {
   double timeSeconds = 0.0;
   double t = 0.0;  // curve parameter
   glm::dvec3 position{0.0};
-  // Units per second, linear in time between the frames' exact speeds.
-  double speed = 0.0;
+  double speed = 0.0;  // |dp/dtime|, units per second
   // |p' x p''| / |p'|^3, 1 / units, independent of how the curve is parameterized; NaN where
   // the velocity vanishes and the curvature is undefined.
   double curvature = 0.0;
 };
 
-// At least `minCount` samples from the first frame to the last, at every frame and evenly in
-// t between consecutive frames (t is monotonic in time for every timing).
+// At least `minCount` samples from the first frame to the last: every frame as sampled, and
+// between frames evenly in time, each exactly where the path's timing puts the camera then
+// (path::motionAt).
 std::vector<CurveSample> sampleForPlot(const path::CameraPath& path,
                                        const path::SampledPath& sampled, int minCount = 2000);
 

@@ -36,6 +36,35 @@ TEST(PlotSamples, DenseFromFirstToLastFrameThroughEveryFrame) {
   }
 }
 
+TEST(PlotSamples, SpeedBetweenFramesIsTheTimeDerivativeOfArcLength) {
+  // Three frames only: between them the samples still follow the eased timing exactly. The
+  // speed must match the central difference of the arc length in time, measured
+  // independently by a dense polyline of the Bernstein form.
+  for (const path::Timing timing : {path::Timing::ArcLength, path::Timing::Parameter}) {
+    path::CameraPath p = testing::makePath(testing::bendCurve(), 3, path::Easing::InOut);
+    p.timing = timing;
+    const path::SampledPath sampled = path::samplePath(p);
+    const std::vector<CurveSample> samples = sampleForPlot(p, sampled, 400);
+    auto arcLengthTo = [](double t) {
+      double s = 0.0;
+      glm::dvec3 previous = testing::bendPoint(0.0);
+      for (int k = 1; k <= 20000; ++k) {
+        const glm::dvec3 q = testing::bendPoint(t * k / 20000.0);
+        s += glm::length(q - previous);
+        previous = q;
+      }
+      return s;
+    };
+    for (size_t k = 20; k + 20 < samples.size(); k += 37) {
+      const CurveSample& a = samples[k - 1];
+      const CurveSample& b = samples[k + 1];
+      const double speed = (arcLengthTo(b.t) - arcLengthTo(a.t)) / (b.timeSeconds - a.timeSeconds);
+      EXPECT_NEAR(samples[k].speed, speed, 2e-3 * std::max(1.0, speed))
+          << path::timingName(timing) << " at time " << samples[k].timeSeconds;
+    }
+  }
+}
+
 TEST(PlotSamples, CurvatureOfACircleIsOneOverItsRadius) {
   // The rational quadratic quarter circle of radius 3 about the origin (weights 1, 1/sqrt 2, 1).
   spline::NurbsCurve arc;
