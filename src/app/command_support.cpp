@@ -10,15 +10,21 @@
 
 namespace flypath::app {
 
-std::pair<int, int> parseImageSize(const std::string& text, const std::string& option,
-                                   int maxSide) {
+std::pair<int, int> parseImageSize(const std::string& text, const std::string& option, int maxSide,
+                                   int minWidth, int minHeight) {
   int width = 0, height = 0;
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 ||
-      (x != 'x' && x != 'X') || width < 1 || height < 1 || width > maxSide || height > maxSide)
-    throw Error(SourceLoc{option, 0, 0},
-                "'" + text + "' is not a size; give WIDTHxHEIGHT, e.g. 1280x720, each from 1 to " +
-                    std::to_string(maxSide));
+      (x != 'x' && x != 'X') || width < minWidth || height < minHeight || width > maxSide ||
+      height > maxSide) {
+    const std::string allowed =
+        minWidth == 1 && minHeight == 1
+            ? fmt::format("each from 1 to {}", maxSide)
+            : fmt::format("from {}x{} to {} each way", minWidth, minHeight, maxSide);
+    throw Error(
+        SourceLoc{option, 0, 0},
+        fmt::format("'{}' is not a size; give WIDTHxHEIGHT, e.g. 1280x720, {}", text, allowed));
+  }
   return {width, height};
 }
 

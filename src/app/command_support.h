@@ -10,8 +10,10 @@
 
 namespace flypath::app {
 
-// "1280x720" -> (1280, 720), each side from 1 to maxSide. Throws Error located at `option`.
-std::pair<int, int> parseImageSize(const std::string& text, const std::string& option, int maxSide);
+// "1280x720" -> (1280, 720), at least minWidth x minHeight and at most maxSide each way.
+// Throws Error located at `option`, naming the allowed sizes.
+std::pair<int, int> parseImageSize(const std::string& text, const std::string& option, int maxSide,
+                                   int minWidth = 1, int minHeight = 1);
 
 // "12.3s", "4m05s", "1h02m03s".
 std::string formatDuration(double seconds);

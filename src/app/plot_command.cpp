@@ -29,8 +29,8 @@ void runPlot(const PlotCommandOptions& options) {
   // What can be checked before any work is checked first.
   plot::plotFormatFromPath(options.output);
   plot::PathPlotOptions plotOptions;
-  std::tie(plotOptions.width, plotOptions.height) =
-      parseImageSize(options.size, "--size", plot::kMaxPlotSide);
+  std::tie(plotOptions.width, plotOptions.height) = parseImageSize(
+      options.size, "--size", plot::kMaxPlotSide, plot::kMinPlotWidth, plot::kMinPlotHeight);
   plotOptions.gazeEvery = options.every;
   plotOptions.tickEvery = options.ticks;
   plot::validatePlotOptions(plotOptions);
@@ -87,8 +87,8 @@ void registerPlotCommand(CLI::App& app) {
                    "Numbered frame ticks every K frames (default: about 16 along the path)")
       ->check(CLI::Range(1, 1 << 30));
   command->add_option("--size", options->size,
-                      "Picture size WIDTHxHEIGHT in pixels (px for SVG, pt for PDF), each side "
-                      "from 480; default 1600x1200");
+                      "Picture size WIDTHxHEIGHT in pixels (px for SVG, pt for PDF), at least "
+                      "960x720; default 1600x1200");
   command->add_flag("-q,--quiet", options->quiet, "No warnings or progress on stderr");
   command->callback([options] { runPlot(*options); });
 }

@@ -1096,11 +1096,12 @@ void drawLegend(cairo_t* cr, const PlotData& data) {
 }  // namespace
 
 void validatePlotOptions(const PathPlotOptions& options) {
-  if (options.width < kMinPlotSide || options.height < kMinPlotSide ||
+  if (options.width < kMinPlotWidth || options.height < kMinPlotHeight ||
       options.width > kMaxPlotSide || options.height > kMaxPlotSide)
-    throw Error(SourceLoc{"--size", 0, 0},
-                fmt::format("{}x{} is not a plot size; each side must be from {} to {} pixels",
-                            options.width, options.height, kMinPlotSide, kMaxPlotSide));
+    throw Error(
+        SourceLoc{"--size", 0, 0},
+        fmt::format("{}x{} is not a plot size; it must be from {}x{} to {} each way", options.width,
+                    options.height, kMinPlotWidth, kMinPlotHeight, kMaxPlotSide));
   if (options.gazeEvery < 0)
     throw Error(SourceLoc{"--every", 0, 0}, "the gaze step must be a number of frames >= 1");
   if (options.tickEvery < 0)

@@ -57,7 +57,8 @@ PathPlotLayout pathPlotLayout(const PathPlotInput& input, const PathPlotOptions&
 int gazeStep(const PathPlotOptions& options, int frameCount);
 int tickStep(const PathPlotOptions& options, int frameCount);
 
-// Throws Error located at "--size" if a side is outside kMinPlotSide ... kMaxPlotSide, or at
+// Throws Error located at "--size" if the size is below kMinPlotWidth x kMinPlotHeight or a
+// side above kMaxPlotSide, or at
 // "--every" / "--ticks" if a step is negative.
 void validatePlotOptions(const PathPlotOptions& options);
 

@@ -42,8 +42,9 @@ struct PathPlotLayout {
   WorldFrame frame;
 };
 
-// Smallest and largest plot size, in pixels, each way.
-inline constexpr int kMinPlotSide = 480;
+// The smallest plot that keeps its text apart and its views legible, and the largest side.
+inline constexpr int kMinPlotWidth = 960;
+inline constexpr int kMinPlotHeight = 720;
 inline constexpr int kMaxPlotSide = 16384;
 
 // Lays out a width x height plot of `viewBounds` (world space, as in plotViewBounds) in the

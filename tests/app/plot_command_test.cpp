@@ -100,56 +100,56 @@ TEST_F(PlotCommand, WritesAPngOfTheDefaultSize) {
 }
 
 TEST_F(PlotCommand, SizeOptionSetsThePngSize) {
-  const RunResult r = plot(orbit(), work_ / "orbit.png", {"--size", "800x600", "-q"});
+  const RunResult r = plot(orbit(), work_ / "orbit.png", {"--size", "1000x750", "-q"});
   ASSERT_EQ(r.status, 0) << describe(r);
   EXPECT_EQ(r.err, "");
-  EXPECT_EQ(pngSize(readFile(work_ / "orbit.png")), std::make_pair(800L, 600L));
+  EXPECT_EQ(pngSize(readFile(work_ / "orbit.png")), std::make_pair(1000L, 750L));
   // The smallest size allowed, and a non-square one the other way round.
-  ASSERT_EQ(plot(orbit(), work_ / "small.png", {"--size", "480x480", "-q"}).status, 0);
-  EXPECT_EQ(pngSize(readFile(work_ / "small.png")), std::make_pair(480L, 480L));
-  ASSERT_EQ(plot(orbit(), work_ / "tall.png", {"--size", "480X700", "-q"}).status, 0);
-  EXPECT_EQ(pngSize(readFile(work_ / "tall.png")), std::make_pair(480L, 700L));
+  ASSERT_EQ(plot(orbit(), work_ / "small.png", {"--size", "960x720", "-q"}).status, 0);
+  EXPECT_EQ(pngSize(readFile(work_ / "small.png")), std::make_pair(960L, 720L));
+  ASSERT_EQ(plot(orbit(), work_ / "tall.png", {"--size", "960X1400", "-q"}).status, 0);
+  EXPECT_EQ(pngSize(readFile(work_ / "tall.png")), std::make_pair(960L, 1400L));
 }
 
 TEST_F(PlotCommand, SvgIsAnXmlDocumentSizedInPixels) {
-  const RunResult r = plot(orbit(), work_ / "orbit.svg", {"--size", "800x600", "-q"});
+  const RunResult r = plot(orbit(), work_ / "orbit.svg", {"--size", "1000x750", "-q"});
   ASSERT_EQ(r.status, 0) << describe(r);
   const std::string svg = readFile(work_ / "orbit.svg");
   EXPECT_TRUE(startsWith(svg, "<?xml")) << svg.substr(0, 200);
   const size_t root = svg.find("<svg ");
   ASSERT_NE(root, std::string::npos);
   const std::string rootTag = svg.substr(root, svg.find('>', root) - root);
-  EXPECT_TRUE(contains(rootTag, "width=\"800px\"")) << rootTag;
-  EXPECT_TRUE(contains(rootTag, "height=\"600px\"")) << rootTag;
-  EXPECT_TRUE(contains(rootTag, "viewBox=\"0 0 800 600\"")) << rootTag;
+  EXPECT_TRUE(contains(rootTag, "width=\"1000px\"")) << rootTag;
+  EXPECT_TRUE(contains(rootTag, "height=\"750px\"")) << rootTag;
+  EXPECT_TRUE(contains(rootTag, "viewBox=\"0 0 1000 750\"")) << rootTag;
   EXPECT_EQ(trimmedEnd(svg).substr(trimmedEnd(svg).size() - 6), "</svg>");  // complete
 }
 
 TEST_F(PlotCommand, PdfIsACompleteDocumentSizedInPoints) {
-  const RunResult r = plot(orbit(), work_ / "orbit.pdf", {"--size", "800x600", "-q"});
+  const RunResult r = plot(orbit(), work_ / "orbit.pdf", {"--size", "1000x750", "-q"});
   ASSERT_EQ(r.status, 0) << describe(r);
   const std::string pdf = readFile(work_ / "orbit.pdf");
   EXPECT_TRUE(startsWith(pdf, "%PDF-")) << pdf.substr(0, 20);
   const std::string end = trimmedEnd(pdf);
   ASSERT_GE(end.size(), 5u);
   EXPECT_EQ(end.substr(end.size() - 5), "%%EOF");
-  EXPECT_TRUE(std::regex_search(pdf, std::regex(R"(/MediaBox\s*\[\s*0\s+0\s+800\s+600\s*\])")));
+  EXPECT_TRUE(std::regex_search(pdf, std::regex(R"(/MediaBox\s*\[\s*0\s+0\s+1000\s+750\s*\])")));
 }
 
 TEST_F(PlotCommand, ExtensionIsCaseInsensitive) {
-  const RunResult r = plot(orbit(), work_ / "ORBIT.PNG", {"--size", "480x480", "-q"});
+  const RunResult r = plot(orbit(), work_ / "ORBIT.PNG", {"--size", "960x720", "-q"});
   ASSERT_EQ(r.status, 0) << describe(r);
-  EXPECT_EQ(pngSize(readFile(work_ / "ORBIT.PNG")), std::make_pair(480L, 480L));
+  EXPECT_EQ(pngSize(readFile(work_ / "ORBIT.PNG")), std::make_pair(960L, 720L));
 }
 
 TEST_F(PlotCommand, DrawsAFlythroughWithItsScene) {
   const RunResult r = plot(examplePath("flythrough.yaml"), work_ / "with.png",
-                           {"--scene", sourceFile("scenes/demo.yaml"), "--size", "640x480"});
+                           {"--scene", sourceFile("scenes/demo.yaml"), "--size", "960x720"});
   ASSERT_EQ(r.status, 0) << describe(r);
   const std::string with = readFile(work_ / "with.png");
-  EXPECT_EQ(pngSize(with), std::make_pair(640L, 480L));
+  EXPECT_EQ(pngSize(with), std::make_pair(960L, 720L));
   // The scene's objects are in the picture: it is not the plot of the path alone.
-  ASSERT_EQ(plot(examplePath("flythrough.yaml"), work_ / "without.png", {"--size", "640x480", "-q"})
+  ASSERT_EQ(plot(examplePath("flythrough.yaml"), work_ / "without.png", {"--size", "960x720", "-q"})
                 .status,
             0);
   EXPECT_NE(with, readFile(work_ / "without.png"));
@@ -158,20 +158,20 @@ TEST_F(PlotCommand, DrawsAFlythroughWithItsScene) {
 
 TEST_F(PlotCommand, EveryAndTicksSetTheMarkSteps) {
   const RunResult r =
-      plot(orbit(), work_ / "marks.png", {"--size", "480x480", "--every", "5", "--ticks", "7"});
+      plot(orbit(), work_ / "marks.png", {"--size", "960x720", "--every", "5", "--ticks", "7"});
   ASSERT_EQ(r.status, 0) << describe(r);
   EXPECT_TRUE(contains(r.err, "gaze every 5, ticks every 7")) << r.err;
-  EXPECT_EQ(pngSize(readFile(work_ / "marks.png")), std::make_pair(480L, 480L));
+  EXPECT_EQ(pngSize(readFile(work_ / "marks.png")), std::make_pair(960L, 720L));
   // Other steps, another picture.
-  ASSERT_EQ(plot(orbit(), work_ / "default.png", {"--size", "480x480", "-q"}).status, 0);
+  ASSERT_EQ(plot(orbit(), work_ / "default.png", {"--size", "960x720", "-q"}).status, 0);
   EXPECT_NE(readFile(work_ / "marks.png"), readFile(work_ / "default.png"));
   EXPECT_EQ(plot(orbit(), work_ / "zero.png", {"--every", "0"}).status, 2);
   EXPECT_FALSE(fs::exists(work_ / "zero.png"));
 }
 
 TEST_F(PlotCommand, PngIsByteIdenticalAcrossRuns) {
-  ASSERT_EQ(plot(orbit(), work_ / "one.png", {"--size", "640x480", "-q"}).status, 0);
-  ASSERT_EQ(plot(orbit(), work_ / "two.png", {"--size", "640x480", "-q"}).status, 0);
+  ASSERT_EQ(plot(orbit(), work_ / "one.png", {"--size", "960x720", "-q"}).status, 0);
+  ASSERT_EQ(plot(orbit(), work_ / "two.png", {"--size", "960x720", "-q"}).status, 0);
   EXPECT_EQ(readFile(work_ / "one.png"), readFile(work_ / "two.png"));
 }
 
@@ -216,13 +216,14 @@ TEST_F(PlotCommand, PathFileErrorIsLocatedAndWritesNothing) {
 }
 
 TEST_F(PlotCommand, BadSizeExitsWith2AndWritesNothing) {
-  for (const std::string size : {"100x100", "800x479", "16385x600", "abc", "800x", "800x600x2"}) {
+  for (const std::string size :
+       {"100x100", "959x720", "960x719", "16385x800", "abc", "800x", "1000x750x2"}) {
     const RunResult r = plot(orbit(), work_ / "x.png", {"--size", size});
     EXPECT_EQ(r.status, 2) << size << "\n" << describe(r);
     EXPECT_TRUE(startsWith(r.err, "--size: error: ")) << size << "\n" << r.err;
-    // Too small a size is told the 480 minimum.
+    // Too small a size is told the minimum.
     if (size == "100x100") {
-      EXPECT_TRUE(contains(r.err, "from 480 to")) << r.err;
+      EXPECT_TRUE(contains(r.err, "from 960x720 to 16384")) << r.err;
     }
   }
   EXPECT_TRUE(workFiles().empty());

@@ -227,8 +227,8 @@ TEST(PathPlot, AStraightPathOfConstantSpeedDrawsInOneColour) {
   input.path = &p;
   input.sampled = &sampled;
   PathPlotOptions options;
-  options.width = 900;
-  options.height = 700;
+  options.width = 960;
+  options.height = 720;
   options.gazeEvery = 1000;  // gaze arrows lie along the curve and would hide it
   TempFolder folder;
   writePathPlot(folder.file("line.png"), input, options);

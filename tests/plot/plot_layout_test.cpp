@@ -18,7 +18,7 @@ bool overlap(const PixelRect& a, const PixelRect& b) {
 }
 
 TEST(PlotLayout, PanelsFitThePictureWithoutOverlapping) {
-  for (const auto& [w, h] : {std::pair{1600, 1200}, std::pair{480, 480}, std::pair{3000, 900}}) {
+  for (const auto& [w, h] : {std::pair{1600, 1200}, std::pair{960, 720}, std::pair{3000, 900}}) {
     const PathPlotLayout layout =
         layoutPathPlot(w, h, box({0, 0, 0}, {10, 5, 2}), worldFrameFor({0, 0, 1}));
     const PixelRect picture{0.0, 0.0, double(w), double(h)};
