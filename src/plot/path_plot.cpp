@@ -817,8 +817,7 @@ void drawAxisTriad(cairo_t* cr, const PerspectiveMapping& m) {
 void drawPerspectivePanel(cairo_t* cr, const PlotData& data) {
   const PerspectiveMapping& m = data.layout.perspective;
   const PixelRect& r = m.panel;
-  drawPanelTitle(cr, r, "perspective",
-                 "frustums at the gaze frames; ground grid at the lowest level");
+  drawPanelTitle(cr, r, "perspective", "frustums at the gaze frames, ground grid");
   cairo_save(cr);
   clipTo(cr, r);
   drawPerspectiveGround(cr, perspectivePanelView(m), data);
@@ -999,13 +998,16 @@ void drawTitle(cairo_t* cr, const PlotData& data) {
   std::string timing = fmt::format("{} timing", path::timingName(path.timing));
   if (path.easing != path::Easing::None)
     timing += fmt::format(", ease {}", path::easingName(path.easing));
-  drawText(cr,
-           fmt::format("{}  |  length {} units  |  {} s at {:g} fps  |  {}  |  {}  |  speed {} ... "
-                       "{} units/s  |  fov {:g} deg",
-                       curveDescription(path), quantity(s.length), quantity(s.durationSeconds),
-                       s.fps, count(size_t(s.frameCount), "frame"), timing, quantity(s.minSpeed),
-                       quantity(s.maxSpeed), path.camera.fovYDegrees),
-           {r.x, r.y + 28.0}, TextStyle{12.0, false, kInk}, HAlign::Left, VAlign::Top);
+  const std::string line = fmt::format(
+      "{}  |  length {} units  |  {} s at {:g} fps  |  {}  |  {}  |  speed {} ... "
+      "{} units/s  |  fov {:g} deg",
+      curveDescription(path), quantity(s.length), quantity(s.durationSeconds), s.fps,
+      count(size_t(s.frameCount), "frame"), timing, quantity(s.minSpeed), quantity(s.maxSpeed),
+      path.camera.fovYDegrees);
+  // As large as fits the width, from 12 down to 8 points.
+  double size = 12.0;
+  while (size > 8.0 && textWidth(cr, line, TextStyle{size, false, kInk}) > r.width) size -= 0.5;
+  drawText(cr, line, {r.x, r.y + 28.0}, TextStyle{size, false, kInk}, HAlign::Left, VAlign::Top);
 }
 
 void drawLegend(cairo_t* cr, const PlotData& data) {
@@ -1075,21 +1077,43 @@ void drawLegend(cairo_t* cr, const PlotData& data) {
                        },
                        "scene: " + count(data.input.objects.size(), "object")});
 
-  // One row; the text shrinks until it fits.
+  // One row if it fits at 9 points or more, else two rows, the text shrinking until they fit.
+  const auto entryWidth = [&](const Entry& e, double size) {
+    return 26.0 + textWidth(cr, e.text, TextStyle{size, false, kInk}) + 16.0;
+  };
+  const auto rowsAt = [&](double size, int maxRows) {
+    std::vector<std::vector<const Entry*>> rows(1);
+    double x = 0.0;
+    for (const Entry& e : entries) {
+      const double width = entryWidth(e, size);
+      if (x + width > r.width && !rows.back().empty()) {
+        if (static_cast<int>(rows.size()) == maxRows)
+          return std::vector<std::vector<const Entry*>>{};
+        rows.emplace_back();
+        x = 0.0;
+      }
+      rows.back().push_back(&e);
+      x += width;
+    }
+    return rows;
+  };
   double size = 11.0;
-  for (; size > 6.0; size -= 0.5) {
-    double total = 0.0;
-    for (const Entry& e : entries)
-      total += 26.0 + textWidth(cr, e.text, TextStyle{size, false, kInk}) + 16.0;
-    if (total <= r.width) break;
-  }
+  std::vector<std::vector<const Entry*>> rows;
+  for (; size >= 9.0 && rows.empty(); size -= 0.5) rows = rowsAt(size, 1);
+  if (rows.empty())
+    for (size = 11.0; size >= 6.0 && rows.empty(); size -= 0.5) rows = rowsAt(size, 2);
+  if (rows.empty()) rows = rowsAt(6.0, 99);
+  size += 0.5;  // the loops stepped once past the size that fits
   const TextStyle style{size, false, kInk};
-  double x = r.x;
-  const double y = r.centre().y;
-  for (const Entry& e : entries) {
-    e.glyph({x + 11.0, y});
-    drawText(cr, e.text, {x + 26.0, y}, style, HAlign::Left, VAlign::Middle);
-    x += 26.0 + textWidth(cr, e.text, style) + 16.0;
+  const double rowHeight = r.height / static_cast<double>(std::max<size_t>(rows.size(), 2));
+  for (size_t row = 0; row < rows.size(); ++row) {
+    double x = r.x;
+    const double y = rows.size() == 1 ? r.centre().y : r.y + (row + 0.5) * rowHeight;
+    for (const Entry* e : rows[row]) {
+      e->glyph({x + 11.0, y});
+      drawText(cr, e->text, {x + 26.0, y}, style, HAlign::Left, VAlign::Middle);
+      x += entryWidth(*e, size);
+    }
   }
 }
 

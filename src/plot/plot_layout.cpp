@@ -17,7 +17,7 @@ constexpr double kPanelLeft = 54.0;
 constexpr double kPanelBottom = 36.0;
 constexpr double kPanelRight = 10.0;
 constexpr double kTitleHeight = 52.0;
-constexpr double kLegendHeight = 24.0;
+constexpr double kLegendHeight = 36.0;  // one row, or two of smaller text
 constexpr double kColorBarColumn = 86.0;
 // The views' contents stay this many pixels inside their frames.
 constexpr double kViewPadding = 12.0;
@@ -42,13 +42,17 @@ PathPlotLayout layoutPathPlot(int width, int height, const Bounds3& viewBounds,
   layout.legend = {kMargin, layout.title.bottom(), w - 2.0 * kMargin, kLegendHeight};
 
   // Two strip charts at the bottom, a fifth of the height between them.
-  const double stripsHeight = std::clamp(0.2 * h, 140.0, 320.0);
+  const double stripsHeight = std::clamp(0.22 * h, 200.0, 340.0);
   const double contentRight = w - kMargin - kColorBarColumn;
   const double stripsTop = h - kMargin - stripsHeight;
   const PixelRect strips{kMargin, stripsTop, contentRight - kMargin, stripsHeight};
-  const double stripCell = 0.5 * strips.height;
-  layout.speedChart = panelIn({strips.x, strips.y, strips.width, stripCell});
-  layout.curvatureChart = panelIn({strips.x, strips.y + stripCell, strips.width, stripCell});
+  // The speed chart shares the time axis of the curvature chart below it, so it needs no room
+  // for time labels underneath.
+  const double chartW = strips.width - kPanelLeft - kPanelRight;
+  const double chartH = 0.5 * (strips.height - 2.0 * kPanelTop - 10.0 - kPanelBottom);
+  layout.speedChart = {strips.x + kPanelLeft, strips.y + kPanelTop, chartW, chartH};
+  layout.curvatureChart = {strips.x + kPanelLeft, layout.speedChart.bottom() + 10.0 + kPanelTop,
+                           chartW, chartH};
 
   // The 2 x 2 grid of views.
   const double gridTop = layout.legend.bottom() + 4.0;
