@@ -18,6 +18,7 @@
 #include "plot/contact_sheet.h"
 #include "plot/plot_format.h"
 #include "render/renderer.h"
+#include "scene/scene_builder.h"
 #include "sequence/frame_list.h"
 
 namespace flypath::app {
@@ -29,7 +30,7 @@ struct PreviewCommandOptions {
   std::string pathFile;
   std::string output;
   int count = 12;
-  std::string size = "320x180";
+  std::string size;  // default: 320 wide at the scene's aspect
   int spp = 4;
   int bounces = 1;
   int columns = 0;
@@ -44,8 +45,14 @@ void runPreview(const PreviewCommandOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   plot::plotFormatFromPath(options.output);
-  const auto [width, height] = parseImageSize(options.size, "--size", parse::kMaxImageSide);
+  int width = 320, height = 180;
+  if (!options.size.empty())
+    std::tie(width, height) = parseImageSize(options.size, "--size", parse::kMaxImageSide);
   const path::CameraPath path = parse::loadCameraPath(options.pathFile);
+  const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
+  if (options.size.empty())  // the frames' own shape, so a tile shows what a frame will
+    height = std::max(1, static_cast<int>(std::lround(320.0 * description.render.height /
+                                                      description.render.width)));
   const path::SampledPath sampled = path::samplePath(path);
   const std::vector<int> frames =
       sequence::evenlySpacedFrames(sampled.summary.frameCount, options.count);
@@ -62,7 +69,7 @@ void runPreview(const PreviewCommandOptions& options) {
   { AtomicFile probe(options.output, true); }
 
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
-  const scene::Scene scene = parse::loadScene(options.sceneFile);
+  const scene::Scene scene = scene::buildScene(description);
   render::RenderOptions renderOptions;
   renderOptions.width = width;
   renderOptions.height = height;
@@ -127,7 +134,9 @@ void registerPreviewCommand(CLI::App& app) {
       ->required();
   command->add_option("--count", options->count, "Frames on the sheet (default 12)")
       ->check(CLI::Range(1, 1024));
-  command->add_option("--size", options->size, "Size of each frame WIDTHxHEIGHT (default 320x180)");
+  command->add_option("--size", options->size,
+                      "Size of each frame WIDTHxHEIGHT (default: 320 wide at the scene's aspect, "
+                      "320x180 for 16:9)");
   command->add_option("--spp", options->spp, "Samples per pixel (default 4)")
       ->check(CLI::Range(1, parse::kMaxSamplesPerPixel));
   command->add_option("--bounces", options->bounces, "Maximum bounces (default 1)")

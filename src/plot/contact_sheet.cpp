@@ -10,7 +10,8 @@
 
 namespace flypath::plot {
 
-ContactSheetLayout contactSheetLayout(int count, int tileWidth, int tileHeight, int columns) {
+ContactSheetLayout contactSheetLayout(int count, int tileWidth, int tileHeight, int columns,
+                                      int minWidth) {
   ContactSheetLayout layout;
   count = std::max(count, 1);
   const int cellW = tileWidth + kSheetGap;
@@ -28,7 +29,7 @@ ContactSheetLayout contactSheetLayout(int count, int tileWidth, int tileHeight, 
   }
   layout.columns = std::min(columns, count);
   layout.rows = (count + layout.columns - 1) / layout.columns;
-  layout.width = 2 * kSheetMargin + layout.columns * cellW - kSheetGap;
+  layout.width = std::max(2 * kSheetMargin + layout.columns * cellW - kSheetGap, minWidth);
   layout.height = 2 * kSheetMargin + kSheetTitleHeight + layout.rows * cellH - kSheetGap;
   for (int k = 0; k < count; ++k) {
     const int col = k % layout.columns;
@@ -60,6 +61,26 @@ cairo_surface_t* tileSurface(const SheetTile& tile) {
   return surface;
 }
 
+// The widest of the title lines, measured on a scratch surface before the sheet exists.
+int titleWidth(const ContactSheet& sheet, const TextStyle& title, const TextStyle& subtitle) {
+  cairo_surface_t* scratch = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
+  cairo_t* cr = cairo_create(scratch);
+  const double width =
+      std::max(textWidth(cr, sheet.title, title), textWidth(cr, sheet.subtitle, subtitle));
+  cairo_destroy(cr);
+  cairo_surface_destroy(scratch);
+  return static_cast<int>(std::ceil(width)) + 2 * kSheetMargin;
+}
+
+// `text` in `style`, at most `width` wide: smaller down to 8 points, then cut with "...".
+std::pair<std::string, TextStyle> fitLabel(cairo_t* cr, std::string text, TextStyle style,
+                                           double width) {
+  while (style.size > 8.0 && textWidth(cr, text, style) > width) style.size -= 0.5;
+  if (textWidth(cr, text, style) <= width) return {text, style};
+  while (!text.empty() && textWidth(cr, text + "...", style) > width) text.pop_back();
+  return {text + "...", style};
+}
+
 }  // namespace
 
 void writeContactSheet(const std::string& file, const ContactSheet& sheet) {
@@ -68,15 +89,18 @@ void writeContactSheet(const std::string& file, const ContactSheet& sheet) {
     throw Error(SourceLoc{file, 0, 0}, "a contact sheet needs at least one frame");
   const int tileW = sheet.tiles.front().width;
   const int tileH = sheet.tiles.front().height;
+  const TextStyle titleStyle{16.0, true, glm::dvec3(0.12)};
+  const TextStyle subtitleStyle{11.0, false, glm::dvec3(0.4)};
   const ContactSheetLayout layout =
-      contactSheetLayout(static_cast<int>(sheet.tiles.size()), tileW, tileH, sheet.columns);
+      contactSheetLayout(static_cast<int>(sheet.tiles.size()), tileW, tileH, sheet.columns,
+                         titleWidth(sheet, titleStyle, subtitleStyle));
   Canvas canvas(format, layout.width, layout.height, sheet.title);
   cairo_t* cr = canvas.context();
   const glm::dvec3 ink(0.12);
-  drawText(cr, sheet.title, {double(kSheetMargin), double(kSheetMargin)},
-           TextStyle{16.0, true, ink}, HAlign::Left, VAlign::Top);
-  drawText(cr, sheet.subtitle, {double(kSheetMargin), kSheetMargin + 22.0},
-           TextStyle{11.0, false, glm::dvec3(0.4)}, HAlign::Left, VAlign::Top);
+  drawText(cr, sheet.title, {double(kSheetMargin), double(kSheetMargin)}, titleStyle, HAlign::Left,
+           VAlign::Top);
+  drawText(cr, sheet.subtitle, {double(kSheetMargin), kSheetMargin + 22.0}, subtitleStyle,
+           HAlign::Left, VAlign::Top);
   for (size_t k = 0; k < sheet.tiles.size(); ++k) {
     const SheetTile& tile = sheet.tiles[k];
     if (tile.width != tileW || tile.height != tileH ||
@@ -90,8 +114,8 @@ void writeContactSheet(const std::string& file, const ContactSheet& sheet) {
     cairo_rectangle(cr, r.x, r.y, r.width, r.height);
     cairo_fill(cr);
     cairo_surface_destroy(image);
-    drawText(cr, tile.label, {r.x + 1.0, r.bottom() + 3.0}, TextStyle{11.0, false, ink},
-             HAlign::Left, VAlign::Top);
+    const auto [label, style] = fitLabel(cr, tile.label, TextStyle{11.0, false, ink}, r.width);
+    drawText(cr, label, {r.x + 1.0, r.bottom() + 3.0}, style, HAlign::Left, VAlign::Top);
   }
   writeFileWhole(file, canvas.finish());
 }

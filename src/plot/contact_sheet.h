@@ -41,11 +41,14 @@ inline constexpr int kSheetLabelHeight = 18;
 // The grid for `count` tiles of tileWidth x tileHeight: `columns` of them (0 picks the count
 // that makes the sheet closest to 16:9), kSheetGap apart with a kSheetLabelHeight label under
 // each, inside a kSheetMargin margin under a kSheetTitleHeight title. Tile pixels land on
-// whole pixels.
-ContactSheetLayout contactSheetLayout(int count, int tileWidth, int tileHeight, int columns = 0);
+// whole pixels. The sheet is at least `minWidth` wide (for its title); the tiles stay at the
+// left.
+ContactSheetLayout contactSheetLayout(int count, int tileWidth, int tileHeight, int columns = 0,
+                                      int minWidth = 0);
 
 // Draws the sheet and writes it to `file` (.png, .svg, .pdf by extension) whole or not at
-// all. Throws Error located at `file` for an unknown extension, and IoError for an
+// all; the sheet is widened to its title, and a label wider than its tile is set smaller or
+// shortened with "...". Throws Error located at `file` for an unknown extension, and IoError for an
 // unwritable folder or a full disk.
 void writeContactSheet(const std::string& file, const ContactSheet& sheet);
 

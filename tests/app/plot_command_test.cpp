@@ -272,8 +272,9 @@ class PreviewCommand : public FlypathCli {
     return run(args);
   }
 
-  // The sheet size contactSheetLayout gives for `count` tiles of w x h in `columns` columns,
-  // computed from the constants of src/plot/contact_sheet.h.
+  // The size of the grid contactSheetLayout gives for `count` tiles of w x h in `columns`
+  // columns, computed from the constants of src/plot/contact_sheet.h. The sheet is this
+  // high, and this wide or as wide as its title if that is wider (see expectSheetSize).
   static std::pair<long, long> sheetSize(int count, int w, int h, int columns) {
     const char* const header = "src/plot/contact_sheet.h";
     const int margin = headerConstant(header, "kSheetMargin");
@@ -283,6 +284,12 @@ class PreviewCommand : public FlypathCli {
     const int rows = (count + columns - 1) / columns;
     return {2 * margin + columns * (w + gap) - gap,
             2 * margin + title + rows * (h + label + gap) - gap};
+  }
+
+  static void expectSheetSize(std::pair<long, long> actual, std::pair<long, long> grid) {
+    EXPECT_EQ(actual.second, grid.second);
+    EXPECT_GE(actual.first, grid.first);
+    EXPECT_LE(actual.first, std::max(grid.first, 1200L)) << "wider than any title";
   }
 
   // Frames of stderr's "preview frame F: K of N" lines, in order.
@@ -299,7 +306,7 @@ class PreviewCommand : public FlypathCli {
 TEST_F(PreviewCommand, WritesAPngSheetOfTheLayoutSize) {
   const RunResult r = preview(work_ / "sheet.png", {"--count", "3", "--columns", "3"});
   ASSERT_EQ(r.status, 0) << describe(r);
-  EXPECT_EQ(pngSize(readFile(work_ / "sheet.png")), sheetSize(3, 64, 36, 3));
+  expectSheetSize(pngSize(readFile(work_ / "sheet.png")), sheetSize(3, 64, 36, 3));
   // orbit.yaml has frames 0 ... 192: the first, the middle and the last are on the sheet.
   EXPECT_EQ(previewedFrames(r.err), (std::vector<int>{0, 96, 192})) << r.err;
   EXPECT_EQ(workFiles(), std::set<std::string>{"sheet.png"});
@@ -307,12 +314,12 @@ TEST_F(PreviewCommand, WritesAPngSheetOfTheLayoutSize) {
 
 TEST_F(PreviewCommand, ColumnsArrangeTheTiles) {
   ASSERT_EQ(preview(work_ / "one.png", {"--count", "3", "--columns", "1", "-q"}).status, 0);
-  EXPECT_EQ(pngSize(readFile(work_ / "one.png")), sheetSize(3, 64, 36, 1));
+  expectSheetSize(pngSize(readFile(work_ / "one.png")), sheetSize(3, 64, 36, 1));
   ASSERT_EQ(preview(work_ / "two.png", {"--count", "3", "--columns", "2", "-q"}).status, 0);
-  EXPECT_EQ(pngSize(readFile(work_ / "two.png")), sheetSize(3, 64, 36, 2));
+  expectSheetSize(pngSize(readFile(work_ / "two.png")), sheetSize(3, 64, 36, 2));
   // More columns than frames: one row of them all.
   ASSERT_EQ(preview(work_ / "ten.png", {"--count", "3", "--columns", "10", "-q"}).status, 0);
-  EXPECT_EQ(pngSize(readFile(work_ / "ten.png")), sheetSize(3, 64, 36, 3));
+  expectSheetSize(pngSize(readFile(work_ / "ten.png")), sheetSize(3, 64, 36, 3));
 }
 
 TEST_F(PreviewCommand, DefaultColumnsGiveAWholeGrid) {
@@ -321,12 +328,16 @@ TEST_F(PreviewCommand, DefaultColumnsGiveAWholeGrid) {
   const auto size = pngSize(readFile(work_ / "sheet.png"));
   bool isAGrid = false;
   for (int columns = 1; columns <= 4; ++columns)
-    isAGrid = isAGrid || size == sheetSize(4, 64, 36, columns);
+    isAGrid = isAGrid || (size.second == sheetSize(4, 64, 36, columns).second &&
+                          size.first >= sheetSize(4, 64, 36, columns).first);
   EXPECT_TRUE(isAGrid) << size.first << "x" << size.second;
 }
 
 TEST_F(PreviewCommand, SvgAndPdfSheetsHaveTheLayoutSize) {
-  const auto [w, h] = sheetSize(3, 64, 36, 3);
+  // The same sheet as a PNG gives the size.
+  ASSERT_EQ(preview(work_ / "sheet.png", {"--count", "3", "--columns", "3", "-q"}).status, 0);
+  const auto [w, h] = pngSize(readFile(work_ / "sheet.png"));
+  expectSheetSize({w, h}, sheetSize(3, 64, 36, 3));
   ASSERT_EQ(preview(work_ / "sheet.svg", {"--count", "3", "--columns", "3", "-q"}).status, 0);
   const std::string svg = readFile(work_ / "sheet.svg");
   EXPECT_TRUE(startsWith(svg, "<?xml")) << svg.substr(0, 200);
@@ -355,7 +366,7 @@ camera: {look: {at: [0, 0, 1]}}
                               (work_ / "short.yaml").string());
   ASSERT_EQ(r.status, 0) << describe(r);
   EXPECT_EQ(previewedFrames(r.err), (std::vector<int>{0, 1, 2, 3})) << r.err;
-  EXPECT_EQ(pngSize(readFile(work_ / "sheet.png")), sheetSize(4, 64, 36, 4));
+  expectSheetSize(pngSize(readFile(work_ / "sheet.png")), sheetSize(4, 64, 36, 4));
 }
 
 TEST_F(PreviewCommand, SameCommandTwiceIsByteIdentical) {
@@ -363,7 +374,7 @@ TEST_F(PreviewCommand, SameCommandTwiceIsByteIdentical) {
   ASSERT_EQ(preview(work_ / "one.png", args).status, 0);
   ASSERT_EQ(preview(work_ / "two.png", args).status, 0);
   const std::string one = readFile(work_ / "one.png");
-  EXPECT_EQ(pngSize(one), sheetSize(3, 64, 36, 3));
+  expectSheetSize(pngSize(one), sheetSize(3, 64, 36, 3));
   EXPECT_TRUE(one == readFile(work_ / "two.png"));
 }
 

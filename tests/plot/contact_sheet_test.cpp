@@ -82,6 +82,30 @@ TEST(ContactSheet, PngHoldsEveryFramesOwnPixelsWhereTheLayoutPutsThem) {
   }
 }
 
+TEST(ContactSheet, ALongTitleWidensTheSheetAndLongLabelsFitTheirTiles) {
+  ContactSheet sheet;
+  sheet.title = "a title much wider than two small frames side by side on the sheet";
+  for (int k = 0; k < 2; ++k) {
+    sheet.tiles.push_back(gradientTile(k, 40, 30));
+    sheet.tiles.back().label = "frame 12345   1234.56 s and more words than fit";
+  }
+  TempFolder folder;
+  writeContactSheet(folder.file("sheet.png"), sheet);
+  const testing::Picture picture = testing::readPicture(folder.file("sheet.png"));
+  const ContactSheetLayout grid = contactSheetLayout(2, 40, 30, 2);
+  EXPECT_GT(picture.width, grid.width + 200) << "as wide as the title";
+  EXPECT_EQ(picture.height, grid.height);
+  // Each label stays inside its tile's column: the gap between the tiles' label bands (and
+  // everything right of the second) is blank.
+  for (int y = int(grid.tiles[0].bottom()); y < int(grid.tiles[0].bottom()) + kSheetLabelHeight;
+       ++y) {
+    for (int x = int(grid.tiles[0].right()) + 1; x < int(grid.tiles[1].x) - 1; ++x)
+      EXPECT_EQ(picture.rgb(x, y), glm::dvec3(255.0)) << x << ", " << y;
+    for (int x = int(grid.tiles[1].right()) + 2; x < picture.width; ++x)
+      EXPECT_EQ(picture.rgb(x, y), glm::dvec3(255.0)) << x << ", " << y;
+  }
+}
+
 TEST(ContactSheet, SvgAndPdfEmbedTheFrames) {
   ContactSheet sheet;
   sheet.title = "t";
