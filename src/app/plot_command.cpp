@@ -6,6 +6,7 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
+#include "core/atomic_file.h"
 #include "parse/path_loader.h"
 #include "parse/scene_loader.h"
 #include "plot/path_plot.h"
@@ -38,6 +39,10 @@ void runPlot(const PlotCommandOptions& options) {
   const path::CameraPath path = parse::loadCameraPath(options.pathFile);
   const path::SampledPath sampled = path::samplePath(path);
   if (!options.quiet) warnAboutFallbacks(sampled, path);
+
+  // The output folder must take the file before a scene is loaded and tessellated (nothing
+  // is written: the probe's temporary file is removed).
+  { AtomicFile probe(options.output, true); }
 
   plot::PathPlotInput input;
   input.pathFile = options.pathFile;

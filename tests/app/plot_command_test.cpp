@@ -4,8 +4,10 @@
 // (unknown extension, missing folder, broken path file, bad options) an exit status with a
 // clear message and nothing left behind, not even a temporary file.
 
+#include <chrono>
 #include <cstdint>
 #include <regex>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -173,6 +175,16 @@ TEST_F(PlotCommand, PngIsByteIdenticalAcrossRuns) {
   ASSERT_EQ(plot(orbit(), work_ / "one.png", {"--size", "960x720", "-q"}).status, 0);
   ASSERT_EQ(plot(orbit(), work_ / "two.png", {"--size", "960x720", "-q"}).status, 0);
   EXPECT_EQ(readFile(work_ / "one.png"), readFile(work_ / "two.png"));
+}
+
+TEST_F(PlotCommand, SvgAndPdfAreByteIdenticalAcrossRuns) {
+  for (const std::string ext : {".svg", ".pdf"}) {
+    ASSERT_EQ(plot(orbit(), work_ / ("one" + ext), {"--size", "960x720", "-q"}).status, 0);
+    // A second apart at least, so a date written into the file would differ.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    ASSERT_EQ(plot(orbit(), work_ / ("two" + ext), {"--size", "960x720", "-q"}).status, 0);
+    EXPECT_TRUE(readFile(work_ / ("one" + ext)) == readFile(work_ / ("two" + ext))) << ext;
+  }
 }
 
 TEST_F(PlotCommand, UnknownExtensionExitsWith2AndWritesNothing) {

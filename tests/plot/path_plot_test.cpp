@@ -4,8 +4,10 @@
 #include <expat.h>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <optional>
+#include <regex>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -355,6 +357,152 @@ TEST(PathPlot, StripChartsDrawSpeedInCurveColoursAndCurvatureInInk) {
   // A line across the chart, about 2 pixels thick.
   EXPECT_GT(speedPixels, int(s.width));
   EXPECT_GT(countColour(picture, layout.curvatureChart, glm::dvec3(31.0), 25.0), int(s.width / 2));
+}
+
+// A curve that climbs while it turns, so that no view sees it edge-on.
+struct SpatialPlot {
+  path::CameraPath path =
+      testing::makePath(path::PathCurve(spline::BezierCurve{
+                            {{0.0, 0.0, 0.0}, {9.0, 0.0, 2.0}, {9.0, 9.0, 4.0}, {0.0, 9.0, 7.0}}}),
+                        49, path::Easing::InOut);
+  path::SampledPath sampled = path::samplePath(path);
+  PathPlotInput input;
+  PathPlotOptions options;
+  SpatialPlot() {
+    input.pathFile = "spatial.yaml";
+    input.path = &path;
+    input.sampled = &sampled;
+    options.width = 1200;
+    options.height = 900;
+    options.gazeEvery = 1000;
+    options.tickEvery = 1000;
+  }
+  static glm::dvec3 point(double t) {  // Bernstein form
+    const double s = 1.0 - t;
+    return 3.0 * s * s * t * glm::dvec3(9.0, 0.0, 2.0) +
+           3.0 * s * t * t * glm::dvec3(9.0, 9.0, 4.0) + t * t * t * glm::dvec3(0.0, 9.0, 7.0);
+  }
+};
+
+TEST(PathPlot, SpatialCurveIsCurveColouredWhereEachViewPutsItAndNowhereElse) {
+  SpatialPlot plot;
+  TempFolder folder;
+  writePathPlot(folder.file("spatial.png"), plot.input, plot.options);
+  const Picture picture = testing::readPicture(folder.file("spatial.png"));
+  const PathPlotLayout layout = pathPlotLayout(plot.input, plot.options);
+  // Each view's projection, written out here rather than taken from the layout's mappings:
+  // orthographic, a coordinate per axis at the shared scale about the panel centre;
+  // perspective, the pinhole x = f (d . right) / (d . forward).
+  std::vector<std::pair<PixelRect, std::function<glm::dvec2(const glm::dvec3&)>>> views;
+  const double s = layout.ortho[0].pixelsPerUnit;
+  const glm::dvec3 c = layout.viewBounds.centre();
+  const auto orthoAt = [&](int k, int h, int v) {
+    const PixelRect r = layout.ortho[size_t(k)].panel;
+    views.push_back({r, [=](const glm::dvec3& p) {
+                       return glm::dvec2(r.centre().x + s * (p[h] - c[h]),
+                                         r.centre().y - s * (p[v] - c[v]));
+                     }});
+  };
+  orthoAt(0, 0, 1);  // top: x across, y up
+  orthoAt(1, 0, 2);  // front: x across, z up
+  orthoAt(2, 1, 2);  // side: y across, z up
+  const PerspectiveMapping& pm = layout.perspective;
+  views.push_back({pm.panel, [pm](const glm::dvec3& p) {
+                     const glm::dvec3 d = p - pm.eye;
+                     const double z = glm::dot(d, pm.forward);
+                     return glm::dvec2(
+                         pm.panel.centre().x + pm.focalPixels * glm::dot(d, pm.right) / z,
+                         pm.panel.centre().y - pm.focalPixels * glm::dot(d, pm.up) / z);
+                   }});
+  for (size_t view = 0; view < views.size(); ++view) {
+    const auto& [panel, project] = views[view];
+    std::vector<glm::dvec2> line;
+    for (int k = 0; k <= 400; ++k) line.push_back(project(SpatialPlot::point(k / 400.0)));
+    const glm::dvec2 start = line.front(), end = line.back();
+    for (int k = 12; k <= 388; k += 4) {
+      const glm::dvec2 at = line[size_t(k)];
+      if (glm::length(at - start) < 14.0 || glm::length(at - end) < 14.0) continue;
+      double best = 1e300;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          best = std::min(best, distanceToViridis(picture.rgb(int(at.x) + dx, int(at.y) + dy)));
+      EXPECT_LT(best, 6.0) << "view " << view << " t " << k / 400.0;
+    }
+    int strays = 0;
+    for (int y = int(panel.y) + 1; y < int(panel.bottom()) - 1; ++y)
+      for (int x = int(panel.x) + 1; x < int(panel.right()) - 1; ++x) {
+        const glm::dvec2 p(x + 0.5, y + 0.5);
+        if (glm::length(p - start) < 40.0 || glm::length(p - end) < 40.0) continue;
+        if (distanceToPolyline(p, line) <= 3.0) continue;
+        if (distanceToViridis(picture.rgb(x, y)) < 6.0) ++strays;
+      }
+    EXPECT_EQ(strays, 0) << "view " << view;
+  }
+}
+
+TEST(PathPlot, KnotsAndFrameTicksAreWhereTheirPointsProject) {
+  spline::BSplineCurve b;
+  b.order = 4;
+  b.points = {{0, 0, 0}, {4, 1, 1}, {8, 0, 2}, {10, 5, 2}, {6, 9, 3}, {1, 8, 3}};
+  b.knots = spline::standardKnots(6, 4);
+  path::CameraPath p = testing::makePath(path::PathCurve(b), 61);
+  const path::SampledPath sampled = path::samplePath(p);
+  PathPlotInput input;
+  input.pathFile = "knots.yaml";
+  input.path = &p;
+  input.sampled = &sampled;
+  PathPlotOptions options;
+  options.width = 1200;
+  options.height = 900;
+  options.gazeEvery = 1000;
+  options.tickEvery = 10;
+  TempFolder folder;
+  writePathPlot(folder.file("knots.png"), input, options);
+  const Picture picture = testing::readPicture(folder.file("knots.png"));
+  const OrthoMapping& top = pathPlotLayout(input, options).ortho[0];
+  // Ink (a neutral grey or black, antialiased lines included) within `radius` pixels.
+  const auto inkNear = [&](glm::dvec2 q, double radius) {
+    for (int dy = -int(radius); dy <= int(radius); ++dy)
+      for (int dx = -int(radius); dx <= int(radius); ++dx) {
+        const glm::dvec3 c = picture.rgb(int(q.x) + dx, int(q.y) + dy);
+        if (c.x < 170.0 && std::abs(c.x - c.y) < 12.0 && std::abs(c.y - c.z) < 12.0) return true;
+      }
+    return false;
+  };
+  const std::vector<glm::dvec3> knots = knotPositions(p.curve);
+  ASSERT_EQ(knots.size(), 2u);
+  for (const glm::dvec3& k : knots) EXPECT_TRUE(inkNear(top.toPixel(k), 1.0)) << "knot diamond";
+  const auto nearAKnot = [&](int f) {
+    for (const glm::dvec3& k : knots)
+      if (glm::length(top.toPixel(k) - top.toPixel(sampled.frames[size_t(f)].position)) < 9.0)
+        return true;
+    return false;
+  };
+  // A tick (a short line across the curve) at every 10th frame, and not half-way between.
+  for (int f = 10; f < 60; f += 10)
+    if (!nearAKnot(f))
+      EXPECT_TRUE(inkNear(top.toPixel(sampled.frames[size_t(f)].position), 3.0)) << "tick " << f;
+  for (int f = 15; f < 60; f += 10)
+    if (!nearAKnot(f))
+      EXPECT_FALSE(inkNear(top.toPixel(sampled.frames[size_t(f)].position), 3.0)) << "frame " << f;
+}
+
+TEST(PathPlot, SvgHoldsTheCurveInViridisStrokes) {
+  BendPlot plot;
+  TempFolder folder;
+  writePathPlot(folder.file("bend.svg"), plot.input, plot.options);
+  const std::string svg = testing::readBytes(folder.file("bend.svg"));
+  // Cairo writes colours as rgb(r%, g%, b%).
+  const std::regex colour(R"(stroke:rgb\(([0-9.]+)%,([0-9.]+)%,([0-9.]+)%\))");
+  int curveStrokes = 0, strokes = 0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), colour); it != std::sregex_iterator();
+       ++it) {
+    ++strokes;
+    const glm::dvec3 rgb(std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]));
+    if (distanceToViridis(rgb * 2.55) < 2.0) ++curveStrokes;
+  }
+  EXPECT_GT(strokes, 100);
+  EXPECT_GT(curveStrokes, 50) << "runs of the curve in the colours of its speed";
 }
 
 }  // namespace
