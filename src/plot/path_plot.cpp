@@ -84,9 +84,11 @@ struct PlotData {
   double glyphLength = 1.0;  // world length of a gaze arrow or frustum
   PathPlotLayout layout;
 
+  // One speed all along (arc-length timing without easing): one colour, the middle one.
+  bool constantSpeed() const { return !(speedHi - speedLo > 1e-9 * std::max(1.0, speedHi)); }
   // Where `speed` falls on the colour scale.
   double speedFraction(double speed) const {
-    if (!(speedHi - speedLo > 1e-9 * std::max(1.0, speedHi))) return 0.5;
+    if (constantSpeed()) return 0.5;
     return std::clamp((speed - speedLo) / (speedHi - speedLo), 0.0, 1.0);
   }
 };
@@ -145,6 +147,22 @@ void strokeLine(cairo_t* cr, glm::dvec2 a, glm::dvec2 b, const glm::dvec3& color
 void circle(cairo_t* cr, glm::dvec2 c, double radius) {
   cairo_new_sub_path(cr);
   cairo_arc(cr, c.x, c.y, radius, 0.0, 2.0 * M_PI);
+}
+
+// A polyline as a path (not stroked), broken where a point is missing.
+void polylinePath(cairo_t* cr, const std::vector<std::optional<glm::dvec2>>& points) {
+  bool started = false;
+  for (const auto& q : points) {
+    if (!q) {
+      started = false;
+      continue;
+    }
+    if (started)
+      cairo_line_to(cr, q->x, q->y);
+    else
+      cairo_move_to(cr, q->x, q->y);
+    started = true;
+  }
 }
 
 void ring(cairo_t* cr, glm::dvec2 c, double radius, const glm::dvec3& color, double width) {
@@ -401,19 +419,9 @@ void drawControlPolygon(cairo_t* cr, const Project& project, const PlotData& dat
   cairo_save(cr);
   const double dash[] = {5.0, 3.0};
   cairo_set_dash(cr, dash, 2, 0.0);
-  bool started = false;
-  for (const glm::dvec3& p : data.controlPoints) {
-    const auto q = project(p);
-    if (!q) {
-      started = false;
-      continue;
-    }
-    if (started)
-      cairo_line_to(cr, q->x, q->y);
-    else
-      cairo_move_to(cr, q->x, q->y);
-    started = true;
-  }
+  std::vector<std::optional<glm::dvec2>> polygon;
+  for (const glm::dvec3& p : data.controlPoints) polygon.push_back(project(p));
+  polylinePath(cr, polygon);
   setColor(cr, kControl);
   cairo_set_line_width(cr, 1.0);
   cairo_stroke(cr);
@@ -471,17 +479,10 @@ void drawNearVerticalStretches(cairo_t* cr, const Project& project, const PlotDa
         ring(cr, *q, 8.0, kNearVertical, 2.0);
       continue;
     }
-    bool started = false;
-    for (const CurveSample& s : data.samples) {
-      if (s.timeSeconds < t0 || s.timeSeconds > t1) continue;
-      const auto q = project(s.position);
-      if (!q) continue;
-      if (started)
-        cairo_line_to(cr, q->x, q->y);
-      else
-        cairo_move_to(cr, q->x, q->y);
-      started = true;
-    }
+    std::vector<std::optional<glm::dvec2>> stretch;
+    for (const CurveSample& s : data.samples)
+      if (s.timeSeconds >= t0 && s.timeSeconds <= t1) stretch.push_back(project(s.position));
+    polylinePath(cr, stretch);
     setColor(cr, kNearVertical, 0.55);
     cairo_set_line_width(cr, 10.0);
     cairo_stroke(cr);
@@ -833,8 +834,7 @@ void drawColorBar(cairo_t* cr, const PlotData& data) {
   const PixelRect& r = data.layout.colorBar;
   drawText(cr, "speed", {r.x, r.y - 20.0}, TextStyle{11.0, true, kInk});
   drawText(cr, "units/s", {r.x, r.y - 7.0}, kTickText);
-  const bool constant = !(data.speedHi - data.speedLo > 1e-9 * std::max(1.0, data.speedHi));
-  if (constant) {
+  if (data.constantSpeed()) {
     cairo_rectangle(cr, r.x, r.y, r.width, r.height);
     setColor(cr, viridis(0.5));
     cairo_fill(cr);
@@ -930,28 +930,16 @@ void drawStripChart(cairo_t* cr, const PixelRect& r, const ChartSeries& series,
     const double x = xOf(frames[static_cast<size_t>(f)].timeSeconds);
     cross(cr, {x, r.y + 6.0}, 4.0, kGaze, 1.6);
   }
+  std::vector<std::optional<glm::dvec2>> pixels;
+  for (const CurveSample& s : data.samples) {
+    const double v = series.value(s);
+    pixels.push_back(std::isfinite(v) ? std::optional(glm::dvec2(xOf(s.timeSeconds), yOf(v)))
+                                      : std::nullopt);
+  }
   if (series.colouredBySpeed) {
-    std::vector<std::optional<glm::dvec2>> pixels;
-    for (const CurveSample& s : data.samples) {
-      const double v = series.value(s);
-      pixels.push_back(std::isfinite(v) ? std::optional(glm::dvec2(xOf(s.timeSeconds), yOf(v)))
-                                        : std::nullopt);
-    }
     strokeBySpeed(cr, pixels, data, 2.0);
   } else {
-    bool drawing = false;
-    for (const CurveSample& s : data.samples) {
-      const double v = series.value(s);
-      if (!std::isfinite(v)) {
-        drawing = false;
-        continue;
-      }
-      if (drawing)
-        cairo_line_to(cr, xOf(s.timeSeconds), yOf(v));
-      else
-        cairo_move_to(cr, xOf(s.timeSeconds), yOf(v));
-      drawing = true;
-    }
+    polylinePath(cr, pixels);
     setColor(cr, kInk);
     cairo_set_line_width(cr, 1.8);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
