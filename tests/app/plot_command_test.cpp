@@ -301,7 +301,7 @@ class PreviewCommand : public FlypathCli {
   static void expectSheetSize(std::pair<long, long> actual, std::pair<long, long> grid) {
     EXPECT_EQ(actual.second, grid.second);
     EXPECT_GE(actual.first, grid.first);
-    EXPECT_LE(actual.first, std::max(grid.first, 1200L)) << "wider than any title";
+    EXPECT_LE(actual.first, std::max(grid.first, 3000L)) << "wider than any title of two paths";
   }
 
   // Frames of stderr's "preview frame F: K of N" lines, in order.
