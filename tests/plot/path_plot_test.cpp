@@ -23,23 +23,33 @@ namespace {
 using testing::Picture;
 using testing::TempFolder;
 
-// A plot of the bend (a flat quadratic Bezier in z = 0) with the camera easing in and out, so
-// the speed runs over the whole colour scale; glyphs and ticks only at frame 0.
-struct BendPlot {
-  path::CameraPath path = testing::makePath(testing::bendCurve(), 49, path::Easing::InOut);
-  path::SampledPath sampled = path::samplePath(path);
+// A plot of a path built in code: the path, its frames, and the plot's input and options
+// pointing at them (so not copyable). Glyphs and ticks only at frame 0 unless a test says.
+struct PlotCase {
+  path::CameraPath path;
+  path::SampledPath sampled;
   PathPlotInput input;
   PathPlotOptions options;
 
-  BendPlot() {
-    input.pathFile = "bend.yaml";
+  PlotCase(path::CameraPath p, const std::string& name, int width = 1200, int height = 900)
+      : path(std::move(p)), sampled(path::samplePath(path)) {
+    input.pathFile = name;
     input.path = &path;
     input.sampled = &sampled;
-    options.width = 1200;
-    options.height = 900;
+    options.width = width;
+    options.height = height;
     options.gazeEvery = 1000;
     options.tickEvery = 1000;
   }
+  PlotCase(const PlotCase&) = delete;
+  PlotCase& operator=(const PlotCase&) = delete;
+};
+
+// The bend (a flat quadratic Bezier in z = 0) with the camera easing in and out, so the speed
+// runs over the whole colour scale.
+struct BendPlot : PlotCase {
+  BendPlot()
+      : PlotCase(testing::makePath(testing::bendCurve(), 49, path::Easing::InOut), "bend.yaml") {}
 };
 
 // Distance from p to the polyline.
@@ -220,18 +230,14 @@ TEST(PathPlot, BadOutputsAreClearErrorsAndWriteNothing) {
 
 TEST(PathPlot, AStraightPathOfConstantSpeedDrawsInOneColour) {
   // Arc-length timing without easing: one speed, the middle of the scale, and the bar says
-  // "constant". The curve pixels are all that one colour.
-  path::CameraPath p = testing::makePath(
-      path::PathCurve(spline::BezierCurve{{{0.0, 0.0, 0.0}, {5.0, 1.0, 0.5}, {10.0, 2.0, 1.0}}}));
-  const path::SampledPath sampled = path::samplePath(p);
-  PathPlotInput input;
-  input.pathFile = "line.yaml";
-  input.path = &p;
-  input.sampled = &sampled;
-  PathPlotOptions options;
-  options.width = 960;
-  options.height = 720;
-  options.gazeEvery = 1000;  // gaze arrows lie along the curve and would hide it
+  // "constant". The curve pixels are all that one colour (no gaze arrows along it but frame
+  // 0's, which would hide it).
+  PlotCase plot(testing::makePath(path::PathCurve(
+                    spline::BezierCurve{{{0.0, 0.0, 0.0}, {5.0, 1.0, 0.5}, {10.0, 2.0, 1.0}}})),
+                "line.yaml", 960, 720);
+  const path::SampledPath& sampled = plot.sampled;
+  const PathPlotInput& input = plot.input;
+  const PathPlotOptions& options = plot.options;
   TempFolder folder;
   writePathPlot(folder.file("line.png"), input, options);
   const Picture picture = testing::readPicture(folder.file("line.png"));
@@ -274,17 +280,14 @@ const glm::dvec3 kBrown(140, 87, 74);
 
 TEST(PathPlot, VanishingVelocityFramesAreRingedInOrange) {
   // P0 = P1: the velocity vanishes at the start, frame 0's gaze is the limit direction.
-  path::CameraPath p = testing::makePath(path::PathCurve(spline::BezierCurve{
-      {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {10.0, 0.0, 0.0}, {10.0, 10.0, 0.0}}}));
-  const path::SampledPath sampled = path::samplePath(p);
+  PlotCase plot(testing::makePath(path::PathCurve(spline::BezierCurve{
+                    {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {10.0, 0.0, 0.0}, {10.0, 10.0, 0.0}}})),
+                "cusp.yaml", 1000, 800);
+  plot.options.gazeEvery = plot.options.tickEvery = 0;  // automatic
+  const path::SampledPath& sampled = plot.sampled;
+  const PathPlotInput& input = plot.input;
+  const PathPlotOptions& options = plot.options;
   ASSERT_EQ(sampled.summary.velocityFallbackFrames, std::vector<int>{0});
-  PathPlotInput input;
-  input.pathFile = "cusp.yaml";
-  input.path = &p;
-  input.sampled = &sampled;
-  PathPlotOptions options;
-  options.width = 1000;
-  options.height = 800;
   TempFolder folder;
   writePathPlot(folder.file("cusp.png"), input, options);
   const Picture picture = testing::readPicture(folder.file("cusp.png"));
@@ -305,17 +308,13 @@ TEST(PathPlot, VanishingVelocityFramesAreRingedInOrange) {
 
 TEST(PathPlot, NearVerticalStretchesAreUnderlaidInPinkInViewsAndCharts) {
   // Straight up: every frame looks (nearly) along the world's up.
-  path::CameraPath p = testing::makePath(
-      path::PathCurve(spline::BezierCurve{{{0.0, 0.0, 0.0}, {0.5, 0.0, 5.0}, {0.0, 0.0, 10.0}}}));
-  const path::SampledPath sampled = path::samplePath(p);
+  PlotCase plot(testing::makePath(path::PathCurve(
+                    spline::BezierCurve{{{0.0, 0.0, 0.0}, {0.5, 0.0, 5.0}, {0.0, 0.0, 10.0}}})),
+                "up.yaml", 1000, 800);
+  const path::SampledPath& sampled = plot.sampled;
+  const PathPlotInput& input = plot.input;
+  const PathPlotOptions& options = plot.options;
   ASSERT_GT(sampled.summary.nearVerticalFrames.size(), 10u);
-  PathPlotInput input;
-  input.pathFile = "up.yaml";
-  input.path = &p;
-  input.sampled = &sampled;
-  PathPlotOptions options;
-  options.width = 1000;
-  options.height = 800;
   TempFolder folder;
   writePathPlot(folder.file("up.png"), input, options);
   const Picture picture = testing::readPicture(folder.file("up.png"));
@@ -360,23 +359,13 @@ TEST(PathPlot, StripChartsDrawSpeedInCurveColoursAndCurvatureInInk) {
 }
 
 // A curve that climbs while it turns, so that no view sees it edge-on.
-struct SpatialPlot {
-  path::CameraPath path =
-      testing::makePath(path::PathCurve(spline::BezierCurve{
-                            {{0.0, 0.0, 0.0}, {9.0, 0.0, 2.0}, {9.0, 9.0, 4.0}, {0.0, 9.0, 7.0}}}),
-                        49, path::Easing::InOut);
-  path::SampledPath sampled = path::samplePath(path);
-  PathPlotInput input;
-  PathPlotOptions options;
-  SpatialPlot() {
-    input.pathFile = "spatial.yaml";
-    input.path = &path;
-    input.sampled = &sampled;
-    options.width = 1200;
-    options.height = 900;
-    options.gazeEvery = 1000;
-    options.tickEvery = 1000;
-  }
+struct SpatialPlot : PlotCase {
+  SpatialPlot()
+      : PlotCase(testing::makePath(
+                     path::PathCurve(spline::BezierCurve{
+                         {{0.0, 0.0, 0.0}, {9.0, 0.0, 2.0}, {9.0, 9.0, 4.0}, {0.0, 9.0, 7.0}}}),
+                     49, path::Easing::InOut),
+                 "spatial.yaml") {}
   static glm::dvec3 point(double t) {  // Bernstein form
     const double s = 1.0 - t;
     return 3.0 * s * s * t * glm::dvec3(9.0, 0.0, 2.0) +
@@ -445,17 +434,11 @@ TEST(PathPlot, KnotsAndFrameTicksAreWhereTheirPointsProject) {
   b.order = 4;
   b.points = {{0, 0, 0}, {4, 1, 1}, {8, 0, 2}, {10, 5, 2}, {6, 9, 3}, {1, 8, 3}};
   b.knots = spline::standardKnots(6, 4);
-  path::CameraPath p = testing::makePath(path::PathCurve(b), 61);
-  const path::SampledPath sampled = path::samplePath(p);
-  PathPlotInput input;
-  input.pathFile = "knots.yaml";
-  input.path = &p;
-  input.sampled = &sampled;
-  PathPlotOptions options;
-  options.width = 1200;
-  options.height = 900;
-  options.gazeEvery = 1000;
-  options.tickEvery = 10;
+  PlotCase plot(testing::makePath(path::PathCurve(b), 61), "knots.yaml", 1200, 900);
+  const path::SampledPath& sampled = plot.sampled;
+  const PathPlotInput& input = plot.input;
+  const PathPlotOptions& options = plot.options;
+  plot.options.tickEvery = 10;
   TempFolder folder;
   writePathPlot(folder.file("knots.png"), input, options);
   const Picture picture = testing::readPicture(folder.file("knots.png"));
@@ -469,7 +452,7 @@ TEST(PathPlot, KnotsAndFrameTicksAreWhereTheirPointsProject) {
       }
     return false;
   };
-  const std::vector<glm::dvec3> knots = knotPositions(p.curve);
+  const std::vector<glm::dvec3> knots = knotPositions(plot.path.curve);
   ASSERT_EQ(knots.size(), 2u);
   for (const glm::dvec3& k : knots) EXPECT_TRUE(inkNear(top.toPixel(k), 1.0)) << "knot diamond";
   const auto nearAKnot = [&](int f) {
