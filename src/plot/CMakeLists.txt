@@ -2,6 +2,7 @@
 # contact sheet, drawn with Cairo and written as PNG, SVG or PDF. The only module that knows
 # Cairo; it stays out of the public headers (linked PRIVATE). No YAML, no Embree.
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo>=1.16 cairo-png cairo-svg cairo-pdf)
 
 add_library(flypath_plot
@@ -16,4 +17,4 @@ add_library(flypath_plot
 target_include_directories(flypath_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_plot
   PUBLIC flypath_path flypath_geometry flypath_core flypath_glm
-  PRIVATE PkgConfig::Cairo fmt::fmt flypath_warnings)
+  PRIVATE PkgConfig::Cairo fmt::fmt Threads::Threads flypath_warnings)

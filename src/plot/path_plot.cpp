@@ -1,12 +1,17 @@
 #include "plot/path_plot.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <future>
+#include <memory>
 #include <optional>
 
 #include <cairo.h>
 #include <fmt/format.h>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
@@ -295,15 +300,24 @@ void segmentPath(cairo_t* cr, glm::dvec3 a, glm::dvec3 b, const PanelView& view)
 // seams), then scaled down with a box filter into the panel: smooth edges, no seams. An image
 // rather than paths also keeps an SVG or PDF of a million-triangle scene small. The path is
 // drawn over it, never hidden.
-void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const PanelView& view,
-                    const PlotData& data) {
-  if (data.input.objects.empty()) return;
+//
+// Each panel's layer is drawn on its own thread (Cairo objects are not shared between them):
+// the layers are the cost of a plot of a large scene.
+using SceneLayer = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+constexpr double kSceneSupersample = 2.0;
+
+SceneLayer renderSceneLayer(const PixelRect& panel, const PanelView& view, const PlotData& data) {
+  if (data.input.objects.empty()) return SceneLayer(nullptr, cairo_surface_destroy);
   struct Flat {
     double depth;
-    std::vector<glm::dvec2> corners;
+    std::array<glm::dvec2, 4> corners;  // a triangle, or a quadrilateral after near clipping
+    int cornerCount;
     double grey;
   };
   std::vector<Flat> flats;
+  size_t triangles = 0;
+  for (const PlotObject& object : data.input.objects) triangles += object.mesh->triangleCount();
+  flats.reserve(triangles);
   for (size_t k = 0; k < data.input.objects.size(); ++k) {
     const geometry::TriangleMesh& mesh = *data.input.objects[k].mesh;
     std::vector<std::optional<glm::dvec2>> pixels(mesh.positions.size());
@@ -316,15 +330,26 @@ void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const PanelView& view,
       const glm::dvec3& pb = mesh.positions[tri.y];
       const glm::dvec3& pc = mesh.positions[tri.z];
       Flat flat;
+      flat.cornerCount = 0;
       if (pixels[tri.x] && pixels[tri.y] && pixels[tri.z]) {
-        flat.corners = {*pixels[tri.x], *pixels[tri.y], *pixels[tri.z]};
+        flat.corners = {*pixels[tri.x], *pixels[tri.y], *pixels[tri.z], glm::dvec2(0.0)};
+        flat.cornerCount = 3;
       } else {
         // Across the near plane (a ground plane under the perspective camera): the part in
         // front, rather than nothing.
         for (const glm::dvec3& p : clipToFront({pa, pb, pc}, view))
-          if (const auto q = view.project(p)) flat.corners.push_back(*q);
-        if (flat.corners.size() < 3) continue;
+          if (const auto q = view.project(p); q && flat.cornerCount < 4)
+            flat.corners[size_t(flat.cornerCount++)] = *q;
+        if (flat.cornerCount < 3) continue;
       }
+      // Outside the panel: nothing to paint.
+      glm::dvec2 lo = flat.corners[0], hi = flat.corners[0];
+      for (int c = 1; c < flat.cornerCount; ++c) {
+        lo = glm::min(lo, flat.corners[size_t(c)]);
+        hi = glm::max(hi, flat.corners[size_t(c)]);
+      }
+      if (hi.x < panel.x || lo.x > panel.right() || hi.y < panel.y || lo.y > panel.bottom())
+        continue;
       const glm::dvec3 centroid = (pa + pb + pc) / 3.0;
       const glm::dvec3 n = glm::cross(pb - pa, pc - pa);
       const double length = glm::length(n);
@@ -334,36 +359,43 @@ void drawSceneLayer(cairo_t* cr, const PixelRect& panel, const PanelView& view,
           length > 0.0 ? std::abs(glm::dot(n / length, view.towardViewer(centroid))) : 1.0;
       flat.depth = view.depth(centroid);
       flat.grey = base * (0.70 + 0.30 * facing);
-      flats.push_back(std::move(flat));
+      flats.push_back(flat);
     }
   }
-  std::sort(flats.begin(), flats.end(),
-            [](const Flat& x, const Flat& y) { return x.depth > y.depth; });
+  // Back to front, by sorting (depth, index) pairs rather than the triangles themselves.
+  std::vector<std::pair<double, std::uint32_t>> order(flats.size());
+  for (size_t k = 0; k < flats.size(); ++k) order[k] = {-flats[k].depth, std::uint32_t(k)};
+  std::sort(order.begin(), order.end());
 
-  constexpr double kSupersample = 2.0;
-  const int w = std::max(1, static_cast<int>(std::ceil(panel.width * kSupersample)));
-  const int h = std::max(1, static_cast<int>(std::ceil(panel.height * kSupersample)));
-  cairo_surface_t* layer = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-  cairo_t* lc = cairo_create(layer);
+  const int w = std::max(1, static_cast<int>(std::ceil(panel.width * kSceneSupersample)));
+  const int h = std::max(1, static_cast<int>(std::ceil(panel.height * kSceneSupersample)));
+  SceneLayer layer(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h), cairo_surface_destroy);
+  cairo_t* lc = cairo_create(layer.get());
   cairo_set_antialias(lc, CAIRO_ANTIALIAS_NONE);
-  cairo_scale(lc, kSupersample, kSupersample);
+  cairo_scale(lc, kSceneSupersample, kSceneSupersample);
   cairo_translate(lc, -panel.x, -panel.y);
-  for (const Flat& f : flats) {
+  for (const auto& [negativeDepth, index] : order) {
+    const Flat& f = flats[index];
     cairo_move_to(lc, f.corners[0].x, f.corners[0].y);
-    for (size_t k = 1; k < f.corners.size(); ++k) cairo_line_to(lc, f.corners[k].x, f.corners[k].y);
+    for (int k = 1; k < f.cornerCount; ++k)
+      cairo_line_to(lc, f.corners[size_t(k)].x, f.corners[size_t(k)].y);
     cairo_close_path(lc);
     setColor(lc, glm::dvec3(f.grey, f.grey, f.grey + 0.01));
     cairo_fill(lc);
   }
   cairo_destroy(lc);
+  return layer;
+}
+
+void paintSceneLayer(cairo_t* cr, const PixelRect& panel, cairo_surface_t* layer) {
+  if (!layer) return;
   cairo_save(cr);
   cairo_translate(cr, panel.x, panel.y);
-  cairo_scale(cr, 1.0 / kSupersample, 1.0 / kSupersample);
+  cairo_scale(cr, 1.0 / kSceneSupersample, 1.0 / kSceneSupersample);
   cairo_set_source_surface(cr, layer, 0.0, 0.0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
   cairo_paint(cr);
   cairo_restore(cr);
-  cairo_surface_destroy(layer);
 }
 
 // The objects' bounds: a rectangle in an orthographic view, a box in the perspective one.
@@ -757,7 +789,8 @@ void drawPathLayers(cairo_t* cr, const PanelView& view, const PlotData& data,
   drawMarkers(cr, project, data);
 }
 
-void drawOrthoPanel(cairo_t* cr, const OrthoMapping& m, const PlotData& data) {
+void drawOrthoPanel(cairo_t* cr, const OrthoMapping& m, const PlotData& data,
+                    cairo_surface_t* sceneLayer) {
   const PixelRect& r = m.panel;
   drawPanelTitle(
       cr, r, m.view.name,
@@ -768,7 +801,7 @@ void drawOrthoPanel(cairo_t* cr, const OrthoMapping& m, const PlotData& data) {
   clipTo(cr, r);
   drawOrthoGrid(cr, m, h, v);
   const PanelView view = orthoPanelView(m);
-  drawSceneLayer(cr, r, view, data);
+  paintSceneLayer(cr, r, sceneLayer);
   drawPathLayers(cr, view, data, &m);
   cairo_restore(cr);
   drawOrthoTickLabels(cr, m, h, v);
@@ -815,7 +848,7 @@ void drawAxisTriad(cairo_t* cr, const PerspectiveMapping& m) {
   }
 }
 
-void drawPerspectivePanel(cairo_t* cr, const PlotData& data) {
+void drawPerspectivePanel(cairo_t* cr, const PlotData& data, cairo_surface_t* sceneLayer) {
   const PerspectiveMapping& m = data.layout.perspective;
   const PixelRect& r = m.panel;
   drawPanelTitle(cr, r, "perspective", "frustums at the gaze frames, ground grid");
@@ -823,7 +856,7 @@ void drawPerspectivePanel(cairo_t* cr, const PlotData& data) {
   clipTo(cr, r);
   drawPerspectiveGround(cr, perspectivePanelView(m), data);
   const PanelView view = perspectivePanelView(m);
-  drawSceneLayer(cr, r, view, data);
+  paintSceneLayer(cr, r, sceneLayer);
   drawPathLayers(cr, view, data, nullptr);
   drawAxisTriad(cr, m);
   cairo_restore(cr);
@@ -1141,8 +1174,23 @@ void writePathPlot(const std::string& file, const PathPlotInput& input,
   cairo_t* cr = canvas.context();
   drawTitle(cr, data);
   drawLegend(cr, data);
-  for (const OrthoMapping& m : data.layout.ortho) drawOrthoPanel(cr, m, data);
-  drawPerspectivePanel(cr, data);
+  // The scene's layers first, one thread per view.
+  std::array<std::future<SceneLayer>, 4> layers;
+  for (size_t k = 0; k < 3; ++k)
+    layers[k] = std::async(std::launch::async, [&data, k] {
+      const OrthoMapping& m = data.layout.ortho[k];
+      return renderSceneLayer(m.panel, orthoPanelView(m), data);
+    });
+  layers[3] = std::async(std::launch::async, [&data] {
+    const PerspectiveMapping& m = data.layout.perspective;
+    return renderSceneLayer(m.panel, perspectivePanelView(m), data);
+  });
+  for (size_t k = 0; k < 3; ++k) {
+    const SceneLayer layer = layers[k].get();
+    drawOrthoPanel(cr, data.layout.ortho[k], data, layer.get());
+  }
+  const SceneLayer perspectiveLayer = layers[3].get();
+  drawPerspectivePanel(cr, data, perspectiveLayer.get());
   drawColorBar(cr, data);
   drawStripChart(cr, data.layout.speedChart,
                  {"speed", "units/s", [](const CurveSample& s) { return s.speed; }, true}, data,
