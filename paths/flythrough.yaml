@@ -1,6 +1,7 @@
 # A cubic open B-spline flythrough: the standard knot vector makes the camera start at the
-# first control point and end at the last; it moves at constant speed along the curve and
-# looks along its velocity.
+# first control point and end at the last; it eases in and out along the curve and looks
+# along its velocity. Over the demo scene it passes the vase, flies through the ring heading
+# +y, comes back past the ball and ends heading for the lamp.
 description: Cubic B-spline flythrough over the demo scene
 fps: 24
 duration: 6
@@ -14,8 +15,8 @@ curve:
     - [4, -9, 2]
     - [10, -2, 2.5]
     - [8, 6, 3.5]
-    - [0, 9, 4]
-    - [-8, 6, 3]
+    - [0.5, 8, 3.6]
+    - [-5, -1, 3]
 timing: arclength
 easing: in_out
 camera:

@@ -67,8 +67,8 @@ TEST_F(FlypathCli, SampleCsvHasTheExactHeaderAndOneParsableRowPerFrame) {
   EXPECT_NEAR(parseNumber(first[4]), -14.0, 1e-12);
   EXPECT_NEAR(parseNumber(first[5]), -10.0, 1e-12);
   EXPECT_NEAR(parseNumber(first[6]), 3.0, 1e-12);
-  EXPECT_NEAR(parseNumber(last[4]), -8.0, 1e-12);
-  EXPECT_NEAR(parseNumber(last[5]), 6.0, 1e-12);
+  EXPECT_NEAR(parseNumber(last[4]), -5.0, 1e-12);
+  EXPECT_NEAR(parseNumber(last[5]), -1.0, 1e-12);
   EXPECT_NEAR(parseNumber(last[6]), 3.0, 1e-12);
   EXPECT_EQ(last[1], "6");    // %.17g of 6.0
   EXPECT_EQ(first[13], "0");  // in_out easing starts at rest

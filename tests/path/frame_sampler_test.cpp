@@ -358,7 +358,7 @@ TEST(FrameSampler, OrbitLooksAtItsPointWithConstantSpeedAndLength2PiR) {
 
 TEST(FrameSampler, LookAtOnTheCameraPositionIsAnError) {
   CameraPath path = makePath(testing::flythroughCurve(), 20);
-  path.camera.lookAt = glm::dvec3(-8, 6, 3);  // the last control point, reached at frame 19
+  path.camera.lookAt = glm::dvec3(-5, -1, 3);  // the last control point, reached at frame 19
   try {
     samplePath(path);
     FAIL() << "expected an error";

@@ -192,8 +192,8 @@ inline PathCurve flythroughCurve() {
                       {4, -9, 2},
                       {10, -2, 2.5},
                       {8, 6, 3.5},
-                      {0, 9, 4},
-                      {-8, 6, 3}});
+                      {0.5, 8, 3.6},
+                      {-5, -1, 3}});
 }
 
 inline PathCurve verticalLoopCurve() {
