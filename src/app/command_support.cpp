@@ -1,6 +1,8 @@
 #include "app/command_support.h"
 
+#include <charconv>
 #include <cstdio>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -26,6 +28,22 @@ std::pair<int, int> parseImageSize(const std::string& text, const std::string& o
         fmt::format("'{}' is not a size; give WIDTHxHEIGHT, e.g. 1280x720, {}", text, allowed));
   }
   return {width, height};
+}
+
+CLI::Validator wholeNumber(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        long long value = 0;
+        const char* end = text.data() + text.size();
+        const auto [last, error] = std::from_chars(text.data(), end, value);
+        if (error == std::errc::result_out_of_range ||
+            (error == std::errc() && last == end && (value < lo || value > hi)))
+          return fmt::format("{} is out of range; give a whole number from {} to {}", text, lo, hi);
+        if (error != std::errc() || last != end)
+          return fmt::format("'{}' is not a whole number; give one from {} to {}", text, lo, hi);
+        return {};
+      },
+      fmt::format("INT in [{} - {}]", lo, hi));
 }
 
 std::string formatDuration(double seconds) {

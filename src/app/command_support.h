@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include <CLI/CLI.hpp>
+
 #include "path/camera_path.h"
 #include "path/frame_sampler.h"
 
@@ -14,6 +16,11 @@ namespace flypath::app {
 // Throws Error located at `option`, naming the allowed sizes.
 std::pair<int, int> parseImageSize(const std::string& text, const std::string& option, int maxSide,
                                    int minWidth = 1, int minHeight = 1);
+
+// A CLI11 check for a whole-number option from lo to hi whose message says what is wrong and
+// what is allowed ("--count: 'x' is not a whole number; give one from 1 to 1024"), where
+// CLI::Range would call a word "not in range".
+CLI::Validator wholeNumber(long long lo, long long hi);
 
 // "12.3s", "4m05s", "1h02m03s".
 std::string formatDuration(double seconds);

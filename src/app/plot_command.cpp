@@ -86,11 +86,11 @@ void registerPlotCommand(CLI::App& app) {
       ->add_option("--every", options->every,
                    "Gaze arrows, up glyphs and frustums every K frames (default: about 12 "
                    "along the path)")
-      ->check(CLI::Range(1, 1 << 30));
+      ->check(wholeNumber(1, 1 << 30));
   command
       ->add_option("--ticks", options->ticks,
                    "Numbered frame ticks every K frames (default: about 16 along the path)")
-      ->check(CLI::Range(1, 1 << 30));
+      ->check(wholeNumber(1, 1 << 30));
   command->add_option("--size", options->size,
                       "Picture size WIDTHxHEIGHT in pixels (px for SVG, pt for PDF), at least "
                       "960x720; default 1600x1200");

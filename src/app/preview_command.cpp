@@ -133,20 +133,20 @@ void registerPreviewCommand(CLI::App& app) {
                    "Contact sheet file: .png, .svg or .pdf (written whole or not at all)")
       ->required();
   command->add_option("--count", options->count, "Frames on the sheet (default 12)")
-      ->check(CLI::Range(1, 1024));
+      ->check(wholeNumber(1, 1024));
   command->add_option("--size", options->size,
                       "Size of each frame WIDTHxHEIGHT (default: 320 wide at the scene's aspect, "
                       "320x180 for 16:9)");
   command->add_option("--spp", options->spp, "Samples per pixel (default 4)")
-      ->check(CLI::Range(1, parse::kMaxSamplesPerPixel));
+      ->check(wholeNumber(1, parse::kMaxSamplesPerPixel));
   command->add_option("--bounces", options->bounces, "Maximum bounces (default 1)")
-      ->check(CLI::Range(0, parse::kMaxBounces));
+      ->check(wholeNumber(0, parse::kMaxBounces));
   command
       ->add_option("--columns", options->columns,
                    "Frames per row (default 0: the sheet closest to 16:9)")
-      ->check(CLI::Range(0, 1024));
+      ->check(wholeNumber(0, 1024));
   command->add_option("--threads", options->threads, "Worker threads (default 0: all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->check(wholeNumber(0, 1024));
   command->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
   command->callback([options] { runPreview(*options); });
 }

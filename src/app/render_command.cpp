@@ -224,13 +224,13 @@ void registerRenderCommand(CLI::App& app) {
   command->add_flag("--overwrite", options->overwrite, "Render and replace existing frame files");
   command->add_option("--size", options->size, "Image size WIDTHxHEIGHT (default: the scene's)");
   command->add_option("--spp", options->spp, "Samples per pixel (default: the scene's)")
-      ->check(CLI::Range(1, parse::kMaxSamplesPerPixel));
+      ->check(wholeNumber(1, parse::kMaxSamplesPerPixel));
   command
       ->add_option("--bounces", options->bounces,
                    "Maximum bounces (default: the scene's; 0 = direct light only)")
-      ->check(CLI::Range(0, parse::kMaxBounces));
+      ->check(wholeNumber(0, parse::kMaxBounces));
   command->add_option("--threads", options->threads, "Worker threads (default 0: all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->check(wholeNumber(0, 1024));
   command->add_flag("--preview", options->preview,
                     "Fast low-quality pass: a quarter of the size, 1 spp, 1 bounce");
   command->add_flag("--no-alpha", options->noAlpha, "Write no alpha channel");

@@ -468,6 +468,13 @@ TEST_F(PreviewCommand, BadOptionsExitWith2AndWriteNothing) {
     EXPECT_EQ(r.status, 2) << extra[0] << " " << extra[1] << "\n" << describe(r);
     EXPECT_FALSE(contains(r.err, "preview frame")) << r.err;
   }
+  // The messages say what is wrong and what is allowed.
+  EXPECT_TRUE(startsWith(preview(work_ / "sheet.png", {"--count", "x"}).err,
+                         "--count: 'x' is not a whole number; give one from 1 to 1024"));
+  EXPECT_TRUE(startsWith(preview(work_ / "sheet.png", {"--count", "1025"}).err,
+                         "--count: 1025 is out of range; give a whole number from 1 to 1024"));
+  EXPECT_TRUE(startsWith(preview(work_ / "sheet.png", {"--spp", "2.5"}).err,
+                         "--spp: '2.5' is not a whole number; give one from 1 to 65536"));
   for (const std::string size : {"abc", "0x36"}) {
     const RunResult r = run({"preview", sourceFile("scenes/demo.yaml"), examplePath("orbit.yaml"),
                              "-o", (work_ / "sheet.png").string(), "--size", size});
