@@ -43,7 +43,7 @@ CLI::Validator wholeNumber(long long lo, long long hi) {
           return fmt::format("'{}' is not a whole number; give one from {} to {}", text, lo, hi);
         return {};
       },
-      fmt::format("INT in [{} - {}]", lo, hi));
+      fmt::format("[{} - {}]", lo, hi));
 }
 
 std::string formatDuration(double seconds) {
