@@ -7,6 +7,8 @@ function(flypath_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main flypath_warnings)
+  # Support shared by every suite: tests/support/.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLYPATH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

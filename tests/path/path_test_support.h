@@ -21,34 +21,15 @@
 #include "path/frame_sampler.h"
 #include "path/path_curve.h"
 #include "spline/knots.h"
+#include "support/value_text.h"
 
 namespace flypath::path::testing {
 
-inline constexpr unsigned kSeed = 20240611;
+using flypath::testing::kSeed;
 
 // --- Printing --------------------------------------------------------------------------------
 
-inline std::string text(const glm::dvec3& p) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << p.x << ", " << p.y << ", " << p.z << ")";
-  return out.str();
-}
-
-inline std::string text(std::span<const double> values) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "{";
-  for (size_t j = 0; j < values.size(); ++j) out << (j ? ", " : "") << values[j];
-  out << "}";
-  return out.str();
-}
-
-inline std::string text(std::span<const glm::dvec3> points) {
-  std::string result = "{";
-  for (size_t j = 0; j < points.size(); ++j) result += (j ? ", " : "") + text(points[j]);
-  return result + "}";
-}
+using flypath::testing::text;  // numbers and point lists (support/value_text.h)
 
 inline std::string text(const PathCurve& curve) {
   return std::string(curveTypeName(curve.type())) + " order=" + std::to_string(curve.order()) +

@@ -235,7 +235,6 @@ TEST(PathPlot, AStraightPathOfConstantSpeedDrawsInOneColour) {
   PlotCase plot(testing::makePath(path::PathCurve(
                     spline::BezierCurve{{{0.0, 0.0, 0.0}, {5.0, 1.0, 0.5}, {10.0, 2.0, 1.0}}})),
                 "line.yaml", 960, 720);
-  const path::SampledPath& sampled = plot.sampled;
   const PathPlotInput& input = plot.input;
   const PathPlotOptions& options = plot.options;
   TempFolder folder;
@@ -462,12 +461,19 @@ TEST(PathPlot, KnotsAndFrameTicksAreWhereTheirPointsProject) {
     return false;
   };
   // A tick (a short line across the curve) at every 10th frame, and not half-way between.
-  for (int f = 10; f < 60; f += 10)
-    if (!nearAKnot(f))
-      EXPECT_TRUE(inkNear(top.toPixel(sampled.frames[size_t(f)].position), 3.0)) << "tick " << f;
-  for (int f = 15; f < 60; f += 10)
-    if (!nearAKnot(f))
-      EXPECT_FALSE(inkNear(top.toPixel(sampled.frames[size_t(f)].position), 3.0)) << "frame " << f;
+  int ticks = 0, between = 0;
+  for (int f = 10; f < 60; f += 10) {
+    if (nearAKnot(f)) continue;
+    EXPECT_TRUE(inkNear(top.toPixel(sampled.frames[size_t(f)].position), 3.0)) << "tick " << f;
+    ++ticks;
+  }
+  for (int f = 15; f < 60; f += 10) {
+    if (nearAKnot(f)) continue;
+    EXPECT_FALSE(inkNear(top.toPixel(sampled.frames[size_t(f)].position), 3.0)) << "frame " << f;
+    ++between;
+  }
+  EXPECT_GE(ticks, 3) << "too few ticks away from the knots to check";
+  EXPECT_GE(between, 3) << "too few frames between ticks away from the knots to check";
 }
 
 TEST(PathPlot, SvgHoldsTheCurveInViridisStrokes) {

@@ -18,11 +18,12 @@
 #include "spline/bspline_curve.h"
 #include "spline/knots.h"
 #include "spline/nurbs_surface.h"
+#include "support/value_text.h"
 
 namespace flypath::spline::testing {
 
 // One seed for all random cases, so that every failure can be reproduced.
-inline constexpr unsigned kSeed = 20240611;
+using flypath::testing::kSeed;
 
 inline double uniform(std::mt19937& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -34,27 +35,7 @@ inline int uniformInt(std::mt19937& rng, int lo, int hi) {
 
 // --- Printing for failure messages ---------------------------------------------------------
 
-inline std::string text(const glm::dvec3& p) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << p.x << ", " << p.y << ", " << p.z << ")";
-  return out.str();
-}
-
-inline std::string text(std::span<const double> values) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "{";
-  for (size_t j = 0; j < values.size(); ++j) out << (j ? ", " : "") << values[j];
-  out << "}";
-  return out.str();
-}
-
-inline std::string text(std::span<const glm::dvec3> points) {
-  std::string result = "{";
-  for (size_t j = 0; j < points.size(); ++j) result += (j ? ", " : "") + text(points[j]);
-  return result + "}";
-}
+using flypath::testing::text;  // numbers and point lists (support/value_text.h)
 
 inline std::string text(const BSplineCurve& curve) {
   return "order=" + std::to_string(curve.order) + " knots=" + text(curve.knots) +
