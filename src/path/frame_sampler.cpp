@@ -58,7 +58,8 @@ struct Progress {
 
 }  // namespace
 
-PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLength, double x) {
+PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLength, double x,
+                    int derivCount, int* spanHint) {
   const spline::ParamRange domain = path.curve.domain();
   const double length = arcLength.length();
   x = std::clamp(x, 0.0, 1.0);
@@ -68,12 +69,14 @@ PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLen
   if (path.timing == Timing::ArcLength) {
     motion.s = x >= 1.0 ? length : eased * length;
     motion.t = x >= 1.0 ? domain.end : arcLength.parameterAt(motion.s);
-    motion.speed = length * slope;
   } else {
     motion.t = x >= 1.0 ? domain.end : domain.begin + eased * domain.length();
     motion.s = arcLength.arcLengthAt(motion.t);
-    motion.speed = glm::length(path.curve.evaluate(motion.t, 1).first) * domain.length() * slope;
   }
+  motion.curve = path.curve.evaluate(motion.t, std::max(derivCount, 1), spanHint);
+  motion.speed = path.timing == Timing::ArcLength
+                     ? length * slope
+                     : glm::length(motion.curve.first) * domain.length() * slope;
   return motion;
 }
 
@@ -109,11 +112,11 @@ SampledPath samplePath(const CameraPath& path) {
     frame.timeSeconds = f / path.fps;
     // Progress x in [0, 1], exact at both ends.
     const double x = (f == frameCount - 1) ? 1.0 : static_cast<double>(f) / (frameCount - 1);
-    const PathMotion motion = motionAt(path, arcLength, x);
+    const PathMotion motion = motionAt(path, arcLength, x, 1, &spanHint);
     frame.t = motion.t;
     frame.s = motion.s;
     frame.speed = motion.speed;
-    const spline::CurveDerivatives d = curve.evaluate(frame.t, 1, &spanHint);
+    const spline::CurveDerivatives& d = motion.curve;
     frame.position = d.position;
     const double curveSpeed = glm::length(d.first);  // |dp/dt|
 

@@ -37,13 +37,17 @@ struct SampledPath {
 // f / (frameCount-1)), by the path's timing and easing: eased progress e(x), then arc length
 // s = e(x) length and t by the arc-length inverse (arc-length timing) or t = begin + e(x)
 // (end - begin) and s its arc length (parameter timing); x = 1 is exactly the end. `speed` is
-// |dp/dtime| in units per second. `arcLength` is path.curve.arcLengthTable().
+// |dp/dtime| in units per second, and `curve` the curve's position and derivatives at t, up to
+// derivCount (1 or 2), from the one evaluation the speed needs anyway. `arcLength` is
+// path.curve.arcLengthTable(); `spanHint` as in spline::evaluateDerivatives.
 struct PathMotion {
   double t = 0.0;
   double s = 0.0;
   double speed = 0.0;
+  spline::CurveDerivatives curve;
 };
-PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLength, double x);
+PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLength, double x,
+                    int derivCount = 1, int* spanHint = nullptr);
 
 // Samples every frame of `path`. Timing: frame f has progress x = f / (frameCount-1), eased
 // to e(x); arc-length timing puts it at s = e(x) length (t by the arc-length inverse),

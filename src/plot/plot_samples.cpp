@@ -10,8 +10,7 @@ namespace flypath::plot {
 
 namespace {
 
-double curvatureAt(const path::PathCurve& curve, double t) {
-  const spline::CurveDerivatives d = curve.evaluate(t, 2);
+double curvature(const spline::CurveDerivatives& d) {
   const double speed = glm::length(d.first);
   if (!(speed > 1e-300)) return std::numeric_limits<double>::quiet_NaN();
   return glm::length(glm::cross(d.first, d.second)) / (speed * speed * speed);
@@ -38,16 +37,17 @@ std::vector<CurveSample> sampleForPlot(const path::CameraPath& path,
         s.t = frames[f].t;
         s.position = frames[f].position;
         s.speed = frames[f].speed;
+        s.curvature = curvature(path.curve.evaluate(s.t, 2));
       } else {
         // Between frames, the motion at that time exactly (timing, easing, arc length).
         const double x = (static_cast<double>(f) + static_cast<double>(k) / perGap) / gaps;
-        const path::PathMotion motion = path::motionAt(path, arcLength, x);
+        const path::PathMotion motion = path::motionAt(path, arcLength, x, 2);
         s.timeSeconds = x * path.durationSeconds();
         s.t = motion.t;
-        s.position = path.curve.evaluate(s.t, 0).position;
+        s.position = motion.curve.position;
         s.speed = motion.speed;
+        s.curvature = curvature(motion.curve);
       }
-      s.curvature = curvatureAt(path.curve, s.t);
       samples.push_back(s);
     }
   }
