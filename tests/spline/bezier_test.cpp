@@ -126,15 +126,12 @@ TEST(BezierEvaluate, AffineInvariance) {
   std::mt19937 rng(testing::kSeed + 4);
   for (int trial = 0; trial < 300; ++trial) {
     BezierCurve curve = randomBezier(rng, trial % 9);
-    glm::dmat3 linear(0.0);
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) linear[c][r] = testing::uniform(rng, -2.0, 2.0);
-    const glm::dvec3 offset = testing::randomPoints(rng, 1)[0];
+    const testing::Affine map = testing::randomAffine(rng);
     BezierCurve transformed = curve;
-    for (glm::dvec3& p : transformed.points) p = linear * p + offset;
+    for (glm::dvec3& p : transformed.points) p = map(p);
     for (int j = 0; j < 10; ++j) {
       const double t = testing::uniform(rng, 0.0, 1.0);
-      const glm::dvec3 expected = linear * evaluate(curve, t) + offset;
+      const glm::dvec3 expected = map(evaluate(curve, t));
       EXPECT_LE(glm::length(evaluate(transformed, t) - expected), 1e-12)
           << "t=" << t << " points=" << text(curve.points);
     }

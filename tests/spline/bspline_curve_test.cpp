@@ -161,22 +161,19 @@ TEST(BSplineCurve, AffineInvariance) {
   std::mt19937 rng(testing::kSeed + 4);
   for (int trial = 0; trial < 300; ++trial) {
     const BSplineCurve curve = randomCurve(rng, 3, trial % 2 == 0);
-    glm::dmat3 linear(0.0);
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) linear[c][r] = testing::uniform(rng, -2.0, 2.0);
-    const glm::dvec3 offset = testing::randomPoints(rng, 1)[0];
+    const testing::Affine map = testing::randomAffine(rng);
     BSplineCurve transformed = curve;
-    for (glm::dvec3& p : transformed.points) p = linear * p + offset;
+    for (glm::dvec3& p : transformed.points) p = map(p);
     const double scale = 10.0 * testing::maxNorm(curve.points);
     for (double t : testing::testParameters(rng, curve.knots, curve.order, 5)) {
       const CurveDerivatives a = evaluateDerivatives(curve, t);
       const CurveDerivatives b = evaluateDerivatives(transformed, t);
-      EXPECT_LE(glm::length(b.position - (linear * a.position + offset)), 1e-13 * scale)
+      EXPECT_LE(glm::length(b.position - map(a.position)), 1e-13 * scale)
           << "t=" << t << " " << text(curve);
       // Velocities and accelerations transform by the linear part alone.
-      EXPECT_LE(glm::length(b.first - linear * a.first), 1e-12 * scale / kMinGap)
+      EXPECT_LE(glm::length(b.first - map.linear * a.first), 1e-12 * scale / kMinGap)
           << "t=" << t << " " << text(curve);
-      EXPECT_LE(glm::length(b.second - linear * a.second), 1e-11 * scale / (kMinGap * kMinGap))
+      EXPECT_LE(glm::length(b.second - map.linear * a.second), 1e-11 * scale / (kMinGap * kMinGap))
           << "t=" << t << " " << text(curve);
     }
   }

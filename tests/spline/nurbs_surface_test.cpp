@@ -442,7 +442,8 @@ TEST(SurfaceProblem, ReportsKnotProblemsWithTheirDirection) {
 TEST(SurfaceProblem, RejectsNonFiniteControlPoint) {
   NurbsSurface s = validSurface();
   s.points[5].x = std::numeric_limits<double>::quiet_NaN();  // [1][2]
-  EXPECT_EQ(surfaceProblem(s).value_or(""), "control point [1][2] is not finite; coordinates must be numbers");
+  EXPECT_EQ(surfaceProblem(s).value_or(""),
+            "control point [1][2] is not finite; coordinates must be numbers");
 }
 
 TEST(SurfaceProblem, RejectsWeightGridSizeMismatch) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include "spline/bspline_curve.h"
@@ -99,6 +100,22 @@ inline std::vector<glm::dvec3> randomPoints(std::mt19937& rng, int count, double
     p = glm::dvec3(uniform(rng, -scale, scale), uniform(rng, -scale, scale),
                    uniform(rng, -scale, scale));
   return points;
+}
+
+// A random affine map p -> linear p + offset, the linear part's entries uniform in [-2, 2]:
+// for the seed's affine invariance.
+struct Affine {
+  glm::dmat3 linear{0.0};
+  glm::dvec3 offset{0.0};
+  glm::dvec3 operator()(const glm::dvec3& p) const { return linear * p + offset; }
+};
+
+inline Affine randomAffine(std::mt19937& rng) {
+  Affine map;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) map.linear[c][r] = uniform(rng, -2.0, 2.0);
+  map.offset = randomPoints(rng, 1)[0];
+  return map;
 }
 
 inline std::vector<double> randomWeights(std::mt19937& rng, int count) {
