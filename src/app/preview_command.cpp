@@ -86,7 +86,7 @@ void runPreview(const PreviewCommandOptions& options) {
   const auto renderStart = Clock::now();
   for (size_t k = 0; k < frames.size(); ++k) {
     const path::CameraFrame& camera = sampled.frames[static_cast<size_t>(frames[k])];
-    render::Film film = renderer.renderFrame(camera, path.camera.fovYDegrees, camera.frame);
+    render::Film film = renderer.renderFrame(camera, camera.fovYDegrees, camera.frame);
     image::FloatImage linear;
     linear.width = film.width;
     linear.height = film.height;

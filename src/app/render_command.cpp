@@ -158,7 +158,7 @@ void runRender(const RenderCommandOptions& options) {
   std::uint64_t rays = 0;
   for (size_t k = 0; k < todo.size(); ++k) {
     const path::CameraFrame& camera = sampled.frames[static_cast<size_t>(todo[k])];
-    render::Film film = renderer.renderFrame(camera, cameraPath.camera.fovYDegrees, camera.frame);
+    render::Film film = renderer.renderFrame(camera, camera.fovYDegrees, camera.frame);
     rays += renderer.stats().rays.total();
     image::ImageWriteJob job;
     job.path = pattern.fileName(camera.frame);
@@ -167,7 +167,7 @@ void runRender(const RenderCommandOptions& options) {
     job.film.pixels = std::move(film.rgba);
     job.options = writeOptions;
     job.metadata.worldFromCamera = path::worldFromCamera(camera);
-    job.metadata.fovYDegrees = cameraPath.camera.fovYDegrees;
+    job.metadata.fovYDegrees = camera.fovYDegrees;
     job.metadata.frame = camera.frame;
     job.metadata.timeSeconds = camera.timeSeconds;
     job.metadata.samplesPerPixel = settings.samplesPerPixel;

@@ -16,6 +16,8 @@ struct CameraFrame {
   glm::dvec3 up{0.0, 0.0, 1.0};      // unit, orthogonal to gaze
   glm::dvec3 right{0.0, -1.0, 0.0};  // gaze x up
   double speed = 0.0;                // |dp/dtime|, scene units per second
+  double fovYDegrees = 50.0;         // vertical field of view at this frame, edge to edge
+  double rollDegrees = 0.0;          // the roll applied to `up`, about the gaze (banks right)
   // The velocity vanished here and the gaze is its limit direction (see frame_sampler.h).
   bool velocityFallback = false;
   // The up vector is not level: the gaze was near the world up axis, so the up was carried

@@ -169,7 +169,9 @@ SampledPath samplePath(const CameraPath& path) {
     frame.nearVertical = !levelled.levelled;
     previousGaze = frame.gaze;
     previousUp = up;
-    frame.up = applyRoll(frame.gaze, up, path.camera.rollDegrees);
+    frame.fovYDegrees = path.camera.fovYDegrees;
+    frame.rollDegrees = path.camera.rollDegrees;
+    frame.up = applyRoll(frame.gaze, up, frame.rollDegrees);
     frame.right = glm::cross(frame.gaze, frame.up);
 
     if (frame.velocityFallback) result.summary.velocityFallbackFrames.push_back(f);
