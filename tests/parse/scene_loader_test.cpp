@@ -6,11 +6,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "parse/scene_objects.h"
 #include "parse/yaml_document.h"
 
 namespace flypath::parse {
@@ -229,7 +232,7 @@ TEST(SceneLoaderErrors, ReportsEveryProblemOfTheFile) {
             "s.yaml:1:15: error: render.spp -1 is out of range; it must be from 1 to 65536\n"
             "s.yaml:1:27: error: render.height 0 is out of range; it must be from 1 to 16384\n"
             "s.yaml:2:10: error: objects must be a list of objects (nurbs_patch, nurbs_model, "
-            "mesh, sphere, plane)");
+            "nurbs_sphere, nurbs_torus, revolution, terrain, mesh, sphere, plane)");
 }
 
 TEST(SceneLoaderErrors, MissingMeshFile) {
@@ -248,6 +251,43 @@ TEST(SceneLoaderErrors, UnreadableMeshAtItsEntry) {
       buildErrorOf("objects:\n  - {type: mesh, file: broken.obj}\n", (folder / "s.yaml").string());
   EXPECT_EQ(error.rfind((folder / "s.yaml").string() + ":2:5: error: ", 0), 0u) << error;
   std::filesystem::remove_all(folder);
+}
+
+// --- The object type table -----------------------------------------------------------------
+
+// Every type of the table, with each of its keys, is in README.md's scene section: the
+// types are written once in code, and the documentation cannot silently fall behind.
+TEST(ObjectTypes, ReadmeListsEveryTypeAndKey) {
+  std::ifstream in(std::filesystem::path(FLYPATH_SOURCE_DIR) / "README.md");
+  ASSERT_TRUE(in) << "README.md not found";
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t begin = readme.find("## Scene files");
+  ASSERT_NE(begin, std::string::npos);
+  const std::string section = readme.substr(begin, readme.find("\n## ", begin + 1) - begin);
+  ASSERT_GE(objectTypes().size(), 9u);
+  for (const ObjectType& type : objectTypes()) {
+    const size_t at = section.find("type: " + std::string(type.name));
+    EXPECT_NE(at, std::string::npos) << type.name << " is not in README's scene section";
+    for (std::string_view key : type.keys)
+      EXPECT_NE(section.find(std::string(key) + ":"), std::string::npos)
+          << type.name << "." << key << " is not in README's scene section";
+  }
+}
+
+// A type's keys are what the loader accepts: each is allowed, a stranger is not, and the
+// message lists exactly the common keys and the type's own.
+TEST(ObjectTypes, KeysComeFromTheTable) {
+  for (const ObjectType& type : objectTypes()) {
+    const std::string text = "objects:\n  - {type: " + std::string(type.name) + ", zzz: 1}\n";
+    std::string expected = "allowed keys are ";
+    std::vector<std::string_view> keys(std::begin(kCommonObjectKeys), std::end(kCommonObjectKeys));
+    keys.insert(keys.end(), type.keys.begin(), type.keys.end());
+    expected += listChoices(keys);
+    EXPECT_NE(errorOf(text).find("unknown key 'zzz' in objects[0]; " + expected), std::string::npos)
+        << type.name << ": " << errorOf(text);
+  }
+  EXPECT_EQ(findObjectType("sphere")->name, "sphere");
+  EXPECT_EQ(findObjectType("spere"), nullptr);
 }
 
 // --- The bundled scenes ---------------------------------------------------------------------
