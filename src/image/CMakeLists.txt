@@ -12,6 +12,7 @@ add_library(flypath_image
   async_image_writer.cpp
   image_format.cpp
   image_reader.cpp
+  radiance_image.cpp
   image_writer.cpp
   tone_map.cpp)
 target_include_directories(flypath_image PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,7 +1,9 @@
 #include "parse/scene_loader.h"
 
+#include <filesystem>
 #include <limits>
 
+#include "geometry/mesh_import.h"
 #include "parse/scene_objects.h"
 #include "parse/scene_values.h"
 
@@ -9,8 +11,9 @@ namespace flypath::parse {
 
 namespace {
 
-constexpr std::string_view kSceneKeys[] = {"description", "render", "materials", "lights",
-                                           "objects"};
+constexpr std::string_view kSceneKeys[] = {"description", "render",      "materials",
+                                           "lights",      "environment", "objects"};
+constexpr std::string_view kEnvironmentKeys[] = {"color", "file", "intensity", "rotation"};
 constexpr std::string_view kRenderKeys[] = {"width",      "height", "spp",       "max_bounces",
                                             "background", "seed",   "seed_mode", "exposure"};
 constexpr std::string_view kMaterialKeys[] = {"color", "roughness", "metallic", "emission"};
@@ -139,6 +142,51 @@ std::optional<scene::Light> parseLight(YamlDocument& doc, const YAML::Node& node
   return light;
 }
 
+// environment: {color: [r, g, b]} or {file: sky.exr, intensity: 1, rotation: 0}. The map's
+// texels are read (and checked) by buildScene.
+void parseEnvironment(YamlDocument& doc, const YAML::Node& node, scene::Environment& environment) {
+  MapReader reader(doc, node, "environment", kEnvironmentKeys);
+  if (!reader.valid()) return;
+  environment.source = doc.locate(node);
+  if (reader.has("color") == reader.has("file")) {
+    doc.error(node,
+              "environment must give exactly one of 'color' (a constant sky, linear RGB "
+              "radiance) or 'file' (an equirectangular map: EXR, HDR, any format OpenImageIO "
+              "reads)");
+    return;
+  }
+  if (reader.has("color")) {
+    if (reader.has("rotation"))
+      doc.error(reader.get("rotation"),
+                "environment.rotation turns a map; a constant colour has nothing to turn");
+    if (auto color = readColor(doc, reader.get("color"), "environment.color")) {
+      environment.kind = scene::Environment::Kind::Color;
+      environment.color = *color;
+    }
+  } else {
+    const YAML::Node fileNode = reader.get("file");
+    if (auto file = readString(doc, fileNode, "environment.file")) {
+      environment.source = doc.locate(fileNode);
+      environment.file = geometry::resolveMeshPath(doc.fileName(), *file).string();
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(environment.file, ec))
+        doc.error(fileNode, "environment.file '" + *file + "' does not exist (looked for " +
+                                environment.file + "; paths are relative to the scene file)");
+      else
+        environment.kind = scene::Environment::Kind::Map;
+    }
+    if (reader.has("rotation"))
+      if (auto v = readNumberIn(doc, reader.get("rotation"), "environment.rotation", -360, 360,
+                                false, "the rotation about z is in degrees, from -360 to 360"))
+        environment.rotationDegrees = *v;
+  }
+  if (reader.has("intensity"))
+    if (auto v = readNumberIn(doc, reader.get("intensity"), "environment.intensity", 0,
+                              std::numeric_limits<double>::max(), false,
+                              "the intensity scales the radiance; it must be 0 or more"))
+      environment.intensity = *v;
+}
+
 }  // namespace
 
 scene::SceneDescription loadSceneDescription(const std::string& file) {
@@ -182,6 +230,7 @@ scene::SceneDescription parseSceneDescription(YamlDocument& doc) {
           scene.lights.push_back(*light);
     }
   }
+  if (top.has("environment")) parseEnvironment(doc, top.get("environment"), scene.environment);
   if (const auto objects = top.require("objects")) {
     if (!objects->IsSequence()) {
       doc.error(*objects, "objects must be a list of objects (" + objectTypeList() + ")");

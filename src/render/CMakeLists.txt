@@ -6,6 +6,7 @@ find_package(TBB REQUIRED)
 add_library(flypath_render
   embree_device.cpp
   embree_scene.cpp
+  environment_light.cpp
   frame_renderer.cpp
   light_sampling.cpp
   material_bsdf.cpp

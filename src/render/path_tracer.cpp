@@ -80,7 +80,7 @@ PathTracer::PathTracer(const SceneContext& scene)
   active_.reserve(kTileSize * kTileSize);
   continuing_.reserve(kTileSize * kTileSize);
   shadowRays_.reserve(std::size_t(kTileSize * kTileSize) *
-                      (scene.lights->analyticLightCount() + 1));
+                      (scene.lights->analyticLightCount() + 2));
 }
 
 void PathTracer::renderTile(const FrameContext& frame, int x0, int y0, int x1, int y1, Film& film,
@@ -209,11 +209,11 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
   for (const int index : active_) {
     Path& path = paths_[index];
     if (path.geomID == RTC_INVALID_GEOMETRY_ID) {
-      // Escaped: the background and any sun disc in that direction (for a camera ray, only
-      // on an opaque film).
+      // Escaped: the environment or background and any sun disc in that direction (for a
+      // camera ray, only on an opaque film).
       if (bounce > 0 || !frame.transparentBackground)
-        path.radiance += path.throughput *
-                         (scene_.background + lights.sunRadiance(path.direction, path.bsdfPdf));
+        path.radiance += path.throughput * (escapedRadiance(path.direction, path.bsdfPdf) +
+                                            lights.sunRadiance(path.direction, path.bsdfPdf));
       continue;
     }
     const GeometryRecord& g = scene_.geometry->geometry(path.geomID);
@@ -302,6 +302,11 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
       const float choice = path.random.get1D(Dimension::EmitterChoice, b);
       if (lights.sampleEmitter(s.position, choice, u, v, light)) addLightSample(light);
     }
+    if (scene_.environment && scene_.environment->sampled()) {
+      float u, v;
+      path.random.get2D(Dimension::EnvironmentDirection, b, 0, u, v);
+      if (scene_.environment->sample(u, v, light)) addLightSample(light);
+    }
 
     // The next bounce.
     if (!continues) continue;
@@ -325,6 +330,16 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
     path.bsdfPdf = next.pdf;
     continuing_.push_back(index);
   }
+}
+
+glm::vec3 PathTracer::escapedRadiance(const glm::vec3& direction, float bsdfPdf) const {
+  const EnvironmentLight* environment = scene_.environment;
+  if (!environment || !environment->present()) return scene_.background;
+  const glm::vec3 radiance = environment->radiance(direction);
+  // Weighted against the environment sample of the vertex the ray left (camera rays: 1).
+  if (bsdfPdf > 0.0f && environment->sampled())
+    return powerHeuristic(bsdfPdf, environment->pdf(direction)) * radiance;
+  return radiance;
 }
 
 void PathTracer::traceShadowRays(bool coherent) {

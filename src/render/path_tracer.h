@@ -9,8 +9,9 @@
 // 2-8 %; for camera rays 4x4 packets and 256-ray coherent streams were even.)
 //
 // Estimator: unidirectional path tracing with next-event estimation at every vertex (each
-// sun and point light, plus one emitting primitive chosen by power) and multiple importance
-// sampling, power heuristic, between light and BSDF sampling for sun discs and emitters
+// sun and point light, one emitting primitive chosen by power, and one direction toward the
+// environment) and multiple importance sampling, power heuristic, between light and BSDF
+// sampling for sun discs, emitters and the environment
 // (PBRT 4th ed., 13.4). max_bounces B: vertices 0 ... B do next-event estimation, and BSDF
 // rays leave vertices 0 ... B-1 (B = 0: camera rays and their shadow rays only); the last
 // vertex weights its light samples 1, since no BSDF ray leaves it. Russian roulette from
@@ -29,6 +30,7 @@
 #include <glm/vec3.hpp>
 
 #include "render/embree_scene.h"
+#include "render/environment_light.h"
 #include "render/film.h"
 #include "render/light_sampling.h"
 #include "render/material_bsdf.h"
@@ -46,6 +48,8 @@ struct SceneContext {
   const EmbreeScene* geometry = nullptr;
   const std::vector<ShadingMaterial>* materials = nullptr;
   const LightSampler* lights = nullptr;
+  // When present, the environment replaces the background.
+  const EnvironmentLight* environment = nullptr;
   glm::vec3 background{0.0f};
 };
 
@@ -107,6 +111,10 @@ class PathTracer {
   void shadeVertices(const FrameContext& frame, int bounce);
   void traceShadowRays(bool coherent);
   void traceBounceRays();
+  // What a ray leaving in the unit `direction` sees when it escapes: the environment, MIS-
+  // weighted against its light sample (bsdfPdf: the density of the BSDF sample; 0 for camera
+  // rays), or the constant background.
+  glm::vec3 escapedRadiance(const glm::vec3& direction, float bsdfPdf) const;
 
   const SceneContext& scene_;
   std::vector<Path> paths_;      // one per pixel of the tile, row by row

@@ -35,6 +35,9 @@ struct RenderOptions {
   // Russian roulette may end a path from this bounce on (>= 1); earlier bounces always
   // continue, so short paths, which carry most of the light, are never cut.
   int russianRouletteStartBounce = 3;
+  // Draw light samples from the scene's environment (importance sampling, combined with BSDF
+  // sampling by MIS). false: only escaping BSDF rays find it (tests and comparisons).
+  bool sampleEnvironment = true;
 };
 
 // The settings a frame is rendered with: the scene's, with the options applied.

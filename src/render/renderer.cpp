@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "render/embree_device.h"
 #include "render/embree_scene.h"
+#include "render/environment_light.h"
 #include "render/frame_renderer.h"
 #include "render/light_sampling.h"
 #include "render/material_bsdf.h"
@@ -37,11 +38,13 @@ struct Renderer::Impl {
         [&] { embreeScene = std::make_unique<EmbreeScene>(device, scene, options.exactSpheres); });
     stats.sceneBuildSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     lights = std::make_unique<LightSampler>(scene, *embreeScene, materials);
+    environment = EnvironmentLight(scene.environment, options.sampleEnvironment);
 
     context.scene = embreeScene->handle();
     context.geometry = embreeScene.get();
     context.materials = &materials;
     context.lights = lights.get();
+    context.environment = &environment;
     context.background = glm::vec3(scene.render.background);
     frames = std::make_unique<FrameRenderer>(context, arena);
 
@@ -58,6 +61,7 @@ struct Renderer::Impl {
   std::vector<ShadingMaterial> materials;
   std::unique_ptr<EmbreeScene> embreeScene;
   std::unique_ptr<LightSampler> lights;
+  EnvironmentLight environment;
   SceneContext context;
   std::unique_ptr<FrameRenderer> frames;
   RenderStats stats;

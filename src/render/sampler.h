@@ -22,12 +22,13 @@ inline std::uint64_t mix64(std::uint64_t z) {
 // What a dimension is used for. With the bounce and an index (a light) it names one random
 // number of a path, so the same decision draws the same number whatever else the path did.
 enum class Dimension : std::uint32_t {
-  PixelJitter = 0,  // 2D: position inside the pixel
-  LobeChoice,       // 1D: which BSDF lobe to sample
-  BsdfDirection,    // 2D: the sampled direction
-  Roulette,         // 1D: Russian roulette
-  LightPosition,    // 2D: a point on a light (sun disc, emitter), index = light
-  EmitterChoice,    // 1D: which emitting primitive
+  PixelJitter = 0,       // 2D: position inside the pixel
+  LobeChoice,            // 1D: which BSDF lobe to sample
+  BsdfDirection,         // 2D: the sampled direction
+  Roulette,              // 1D: Russian roulette
+  LightPosition,         // 2D: a point on a light (sun disc, emitter), index = light
+  EmitterChoice,         // 1D: which emitting primitive
+  EnvironmentDirection,  // 2D: a direction toward the environment
 };
 
 // The random numbers of one sample of one pixel.

@@ -50,6 +50,25 @@ struct Light {
   double angleDegrees = 0.5;  // sun: apparent angular diameter (soft shadows); 0 = hard
 };
 
+// The light from infinitely far away that every escaping ray sees: one colour, or an
+// equirectangular radiance map (Blender's world-texture convention): z up, the image centre
+// (u = 0.5) faces +x, u = 0.5 - atan2(y, x) / (2 pi), v = theta / pi with row 0 at the
+// zenith, turned by `rotationDegrees` about z. When a scene has one it replaces
+// RenderSettings::background, lights the scene and is importance-sampled.
+struct Environment {
+  enum class Kind { None, Color, Map } kind = Kind::None;
+  glm::dvec3 color{0.0};   // Color: linear RGB radiance
+  std::string file;        // Map: resolved against the scene file's folder
+  double intensity = 1.0;  // multiplies the colour or the map
+  double rotationDegrees = 0.0;
+  // Map: linear RGB radiance, 3 floats per texel, rows from the zenith down; every value
+  // finite and >= 0 (the loader checks).
+  int width = 0;
+  int height = 0;
+  std::vector<float> rgb;
+  SourceLoc source;  // the `environment` entry
+};
+
 enum class ObjectKind { NurbsPatch, Mesh, Sphere, Plane };
 
 struct SceneObject {
@@ -75,6 +94,7 @@ struct Scene {
   RenderSettings render;
   std::vector<Material> materials;
   std::vector<Light> lights;
+  Environment environment;
   std::vector<SceneObject> objects;
 };
 

@@ -9,6 +9,7 @@
 #include "geometry/primitives.h"
 #include "geometry/surface_tessellator.h"
 #include "geometry/triangle_mesh.h"
+#include "image/radiance_image.h"
 
 namespace flypath::scene {
 
@@ -67,6 +68,30 @@ SceneObject buildObject(const ObjectDescription& description) {
   return object;
 }
 
+// Reads the map's texels and checks them: radiance is finite and >= 0, and a NaN or negative
+// texel (a broken bake, a subtracted plate) would otherwise be a black hole or a firefly.
+void loadEnvironmentMap(Environment& environment) {
+  const std::string what = "environment.file";
+  image::RadianceImage map = image::readRadianceImage(environment.file, environment.source, what);
+  std::size_t bad = 0, first = 0;
+  for (std::size_t i = 0; i < map.rgb.size(); ++i)
+    if (!(std::isfinite(map.rgb[i]) && map.rgb[i] >= 0.0f)) {
+      if (bad++ == 0) first = i / 3;
+    }
+  if (bad > 0) {
+    const std::size_t width = std::size_t(map.width);
+    throw Error(environment.source,
+                what + " '" + environment.file + "' has " + std::to_string(bad) +
+                    (bad == 1 ? " value that is" : " values that are") +
+                    " negative, infinite or NaN (the first in the texel at x " +
+                    std::to_string(first % width) + ", y " + std::to_string(first / width) +
+                    "); an environment map holds radiance, finite and >= 0");
+  }
+  environment.width = map.width;
+  environment.height = map.height;
+  environment.rgb = std::move(map.rgb);
+}
+
 }  // namespace
 
 Scene buildScene(const SceneDescription& description, const BuildProgress& progress) {
@@ -75,6 +100,8 @@ Scene buildScene(const SceneDescription& description, const BuildProgress& progr
   scene.render = description.render;
   scene.materials = description.materials;
   scene.lights = description.lights;
+  scene.environment = description.environment;
+  if (scene.environment.kind == Environment::Kind::Map) loadEnvironmentMap(scene.environment);
   scene.objects.reserve(description.objects.size());
   for (size_t i = 0; i < description.objects.size(); ++i) {
     const ObjectDescription& object = description.objects[i];

@@ -65,6 +65,7 @@ struct SceneDescription {
   RenderSettings render;
   std::vector<Material> materials;  // [0] is the default material when none is named
   std::vector<Light> lights;
+  Environment environment;  // the map's pixels are read by buildScene
   std::vector<ObjectDescription> objects;
 };
 

@@ -211,3 +211,45 @@ TEST_F(RenderCommand, PngFramesAreExposedByTheScenesExposure) {
 }
 
 }  // namespace
+
+// A float EXR of `width` x `height` RGB texels `value`, with texel (badX, 0) set to `bad`.
+void writeSky(const fs::path& file, int width, int height, float value, float bad = 0.0f,
+              int badX = -1) {
+  std::vector<float> rgb(size_t(width) * height * 3, value);
+  if (badX >= 0) rgb[3 * size_t(badX)] = bad;
+  auto out = OIIO::ImageOutput::create(file.string());
+  ASSERT_TRUE(out);
+  ASSERT_TRUE(out->open(file.string(), OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT)));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()));
+  ASSERT_TRUE(out->close());
+}
+
+// With an environment map, camera rays that miss show it instead of render.background.
+TEST_F(RenderCommand, EnvironmentMapIsTheBackgroundOfEveryFrame) {
+  writeSky(root_ / "sky.exr", 16, 8, 0.25f);
+  std::string scene = kScene;
+  scene.insert(scene.find("lights:"), "environment: {file: sky.exr, intensity: 2}\n");
+  writeFile(root_ / "scene.yaml", scene);
+  ASSERT_EQ(render(work_, {"--frames", "0"}, "f_###.exr").status, 0);
+  auto in = OIIO::ImageInput::open((work_ / "f_000.exr").string());
+  ASSERT_TRUE(in);
+  std::vector<float> pixels(size_t(in->spec().width) * in->spec().height * in->spec().nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::FLOAT, pixels.data()));
+  // The top-left pixel looks at the sky above the horizon: 0.25 x 2 (half floats: exact).
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(pixels[size_t(c)], 0.5f) << c;
+}
+
+TEST_F(RenderCommand, EnvironmentMapWithANanTexelExitsWith2AndWritesNothing) {
+  writeSky(root_ / "sky.exr", 16, 8, 0.25f, std::nanf(""), 5);
+  std::string scene = kScene;
+  scene.insert(scene.find("lights:"), "environment: {file: sky.exr}\n");
+  writeFile(root_ / "scene.yaml", scene);
+  const RunResult r = render(work_, {});
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("scene.yaml:4:21: error: environment.file '"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("has 1 value that is negative, infinite or NaN (the first in the texel "
+                       "at x 5, y 0)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(contents(work_).empty());
+}

@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "image/radiance_image.h"
 #include "parse/scene_objects.h"
 #include "parse/yaml_document.h"
 
@@ -250,6 +252,103 @@ TEST(SceneLoaderErrors, UnreadableMeshAtItsEntry) {
   const std::string error =
       buildErrorOf("objects:\n  - {type: mesh, file: broken.obj}\n", (folder / "s.yaml").string());
   EXPECT_EQ(error.rfind((folder / "s.yaml").string() + ":2:5: error: ", 0), 0u) << error;
+  std::filesystem::remove_all(folder);
+}
+
+// --- The environment ------------------------------------------------------------------------
+
+TEST(SceneLoader, ReadsTheEnvironment) {
+  const scene::SceneDescription c =
+      parse("environment: {color: [0.2, 0.3, 0.5], intensity: 2}\n" + kPatch);
+  EXPECT_EQ(c.environment.kind, scene::Environment::Kind::Color);
+  EXPECT_EQ(c.environment.color, glm::dvec3(0.2, 0.3, 0.5));
+  EXPECT_EQ(c.environment.intensity, 2.0);
+  EXPECT_EQ(parse(kPatch).environment.kind, scene::Environment::Kind::None);
+
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "flypath_scene_loader_environment";
+  std::filesystem::create_directories(folder);
+  image::RadianceImage map;
+  map.width = 4;
+  map.height = 2;
+  map.rgb.assign(24, 0.5f);
+  map.rgb[3 * 5 + 1] = 7.0f;
+  image::writeRadianceImage((folder / "sky.exr").string(), map);
+  const std::string text = "environment: {file: sky.exr, intensity: 0.5, rotation: -90}\n" + kPatch;
+  std::ofstream((folder / "s.yaml").string()) << text;
+  const scene::Scene built = loadScene((folder / "s.yaml").string());
+  EXPECT_EQ(built.environment.kind, scene::Environment::Kind::Map);
+  EXPECT_EQ(built.environment.file, (folder / "sky.exr").string());
+  EXPECT_EQ(built.environment.intensity, 0.5);
+  EXPECT_EQ(built.environment.rotationDegrees, -90.0);
+  EXPECT_EQ(built.environment.source.line, 1);
+  EXPECT_EQ(built.environment.source.column, 21);
+  ASSERT_EQ(built.environment.width, 4);
+  ASSERT_EQ(built.environment.height, 2);
+  EXPECT_EQ(built.environment.rgb, map.rgb);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(SceneLoaderErrors, BadEnvironments) {
+  EXPECT_EQ(errorOf("environment: {color: [1, 1, 1], file: sky.exr}\n" + kPatch),
+            "s.yaml:1:14: error: environment must give exactly one of 'color' (a constant sky, "
+            "linear RGB radiance) or 'file' (an equirectangular map: EXR, HDR, any format "
+            "OpenImageIO reads)");
+  EXPECT_EQ(errorOf("environment: {}\n" + kPatch),
+            "s.yaml:1:14: error: environment must give exactly one of 'color' (a constant sky, "
+            "linear RGB radiance) or 'file' (an equirectangular map: EXR, HDR, any format "
+            "OpenImageIO reads)");
+  EXPECT_EQ(errorOf("environment: {color: [1, -1, 1]}\n" + kPatch),
+            "s.yaml:1:22: error: environment.color has a negative component; colours are "
+            "linear RGB values >= 0");
+  EXPECT_EQ(errorOf("environment: {color: [1, 1, 1], rotation: 5}\n" + kPatch),
+            "s.yaml:1:43: error: environment.rotation turns a map; a constant colour has "
+            "nothing to turn");
+  EXPECT_EQ(errorOf("environment: {color: [1, 1, 1], intensity: -2}\n" + kPatch),
+            "s.yaml:1:44: error: environment.intensity -2 is out of range; the intensity "
+            "scales the radiance; it must be 0 or more");
+  EXPECT_EQ(errorOf("environment: {file: no/sky.exr}\n" + kPatch),
+            "s.yaml:1:21: error: environment.file 'no/sky.exr' does not exist (looked for "
+            "no/sky.exr; paths are relative to the scene file)");
+  EXPECT_EQ(errorOf("environment: {colour: [1, 1, 1]}\n" + kPatch),
+            "s.yaml:1:14: error: environment must give exactly one of 'color' (a constant sky, "
+            "linear RGB radiance) or 'file' (an equirectangular map: EXR, HDR, any format "
+            "OpenImageIO reads)\n"
+            "s.yaml:1:15: error: unknown key 'colour' in environment; did you mean 'color'?");
+  EXPECT_EQ(errorOf("environment: [1, 1, 1]\n" + kPatch),
+            "s.yaml:1:14: error: environment must be a mapping of keys to values, got a list");
+}
+
+// An EXR with NaN or negative texels is bad input: a located error when the scene is built,
+// before anything renders.
+TEST(SceneLoaderErrors, EnvironmentMapWithNanOrNegativeTexels) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "flypath_scene_loader_bad_environment";
+  std::filesystem::create_directories(folder);
+  const std::string scenePath = (folder / "s.yaml").string();
+  std::ofstream(scenePath) << "environment: {file: sky.exr}\n" + kPatch;
+  for (float bad : {std::nanf(""), -0.25f, std::numeric_limits<float>::infinity()}) {
+    image::RadianceImage map;
+    map.width = 4;
+    map.height = 2;
+    map.rgb.assign(24, 1.0f);
+    map.rgb[3 * 6 + 2] = bad;  // x 2, y 1
+    map.rgb[3 * 7 + 0] = bad;
+    image::writeRadianceImage((folder / "sky.exr").string(), map);
+    EXPECT_EQ(buildErrorOf("environment: {file: sky.exr}\n" + kPatch, scenePath),
+              scenePath + ":1:21: error: environment.file '" + (folder / "sky.exr").string() +
+                  "' has 2 values that are negative, infinite or NaN (the first in the texel at "
+                  "x 2, y 1); an environment map holds radiance, finite and >= 0")
+        << bad;
+  }
+  // Not an image at all.
+  std::ofstream((folder / "sky.exr").string()) << "not an EXR";
+  const std::string error = buildErrorOf("environment: {file: sky.exr}\n" + kPatch, scenePath);
+  EXPECT_EQ(error.rfind(scenePath + ":1:21: error: environment.file '" +
+                            (folder / "sky.exr").string() + "' cannot be read as an image",
+                        0),
+            0u)
+      << error;
   std::filesystem::remove_all(folder);
 }
 

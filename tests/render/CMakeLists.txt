@@ -1,6 +1,7 @@
 if(FLYPATH_BUILD_TESTS)
   flypath_add_test(render_test
     SOURCES
+      environment_light_test.cpp
       material_bsdf_test.cpp
       pinhole_camera_test.cpp
       render_analytic_test.cpp
