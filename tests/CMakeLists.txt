@@ -22,6 +22,7 @@ function(flypath_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark flypath_warnings)
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(spline)
 add_subdirectory(geometry)
 add_subdirectory(image)

@@ -13,7 +13,6 @@ out=${FLYPATH_DEMO_OUT:-$root/out/demo}
 flypath="$build_dir/src/app/flypath"
 path="$root/paths/flythrough.yaml"
 scene="$root/scenes/demo.yaml"
-mkdir -p "$out/frames"
 "$flypath" check "$path"
 "$flypath" sample "$path" -o "$out/flythrough.csv"
 "$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-144x2 --spp 8 \

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
+#include <set>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -9,6 +11,7 @@
 #include "app/diagnostics_output.h"
 #include "app/sample_table.h"
 #include "core/error.h"
+#include "core/output_folder.h"
 
 namespace flypath::app {
 
@@ -44,6 +47,33 @@ CLI::Validator wholeNumber(long long lo, long long hi) {
         return {};
       },
       fmt::format("[{} - {}]", lo, hi));
+}
+
+void prepareOutputFolders(const std::vector<std::string>& files, bool quiet) {
+  std::set<std::string> created;         // the innermost folder each call created, reported once
+  std::vector<std::string> all;          // every folder created, outermost first
+  std::set<std::filesystem::path> seen;  // one check per folder (a render's frames share one)
+  try {
+    for (const std::string& file : files) {
+      if (!seen.insert(std::filesystem::path(file).parent_path()).second) continue;
+      const PreparedFolder prepared = flypath::prepareOutputFolder(file);
+      if (!prepared.created.empty()) created.insert(prepared.folder);
+      all.insert(all.end(), prepared.created.begin(), prepared.created.end());
+    }
+  } catch (...) {
+    // Nothing left behind: the folders of the files before the failing one go too.
+    for (auto it = all.rbegin(); it != all.rend(); ++it) {
+      std::error_code ignored;
+      std::filesystem::remove(*it, ignored);
+    }
+    throw;
+  }
+  if (quiet || created.empty()) return;
+  if (created.size() == 1)
+    std::fprintf(stderr, "created the folder %s\n", created.begin()->c_str());
+  else
+    std::fprintf(stderr, "created %zu folders, %s ... %s\n", created.size(),
+                 created.begin()->c_str(), created.rbegin()->c_str());
 }
 
 std::string formatDuration(double seconds) {

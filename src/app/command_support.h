@@ -4,6 +4,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +22,14 @@ std::pair<int, int> parseImageSize(const std::string& text, const std::string& o
 // what is allowed ("--count: 'x' is not a whole number; give one from 1 to 1024"), where
 // CLI::Range would call a word "not in range".
 CLI::Validator wholeNumber(long long lo, long long hi);
+
+// Every command's output folder, before any work (core/output_folder.h): the folders of
+// `files` are created when missing (mkdir -p) and checked, once per folder, to take a file; a
+// created folder is reported on stderr once ("created the folder out/frames"), unless
+// `quiet`. Throws IoError (exit 1) when one cannot be a folder (a file in the way, no
+// permission), leaving nothing behind. Call it after the inputs are checked (bad input
+// creates no folder) and before the first expensive step.
+void prepareOutputFolders(const std::vector<std::string>& files, bool quiet);
 
 // "12.3s", "4m05s", "1h02m03s".
 std::string formatDuration(double seconds);

@@ -25,6 +25,8 @@ struct SampleOptions {
 
 void runSample(const SampleOptions& options) {
   const path::CameraPath path = parse::loadCameraPath(options.pathFile);
+  const bool toFile = !options.output.empty() && options.output != "-";
+  if (toFile) prepareOutputFolders({options.output}, options.quiet);
   const path::SampledPath sampled = path::samplePath(path);
   if (!options.quiet) warnAboutFallbacks(sampled, path);
 
@@ -37,7 +39,7 @@ void runSample(const SampleOptions& options) {
     else
       writeSampleCsv(out, sampled);
   };
-  if (options.output.empty() || options.output == "-") {
+  if (!toFile) {
     write(std::cout);
     std::cout.flush();
     return;

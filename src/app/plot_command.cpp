@@ -6,7 +6,6 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
-#include "core/atomic_file.h"
 #include "parse/path_loader.h"
 #include "parse/scene_loader.h"
 #include "plot/path_plot.h"
@@ -40,9 +39,8 @@ void runPlot(const PlotCommandOptions& options) {
   const path::SampledPath sampled = path::samplePath(path);
   if (!options.quiet) warnAboutFallbacks(sampled, path);
 
-  // The output folder must take the file before a scene is loaded and tessellated (nothing
-  // is written: the probe's temporary file is removed).
-  { AtomicFile probe(options.output, true); }
+  // The output folder must take the file before a scene is loaded and tessellated.
+  prepareOutputFolders({options.output}, options.quiet);
 
   plot::PathPlotInput input;
   input.pathFile = options.pathFile;

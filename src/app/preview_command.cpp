@@ -11,7 +11,6 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
-#include "core/atomic_file.h"
 #include "image/tone_map.h"
 #include "parse/path_loader.h"
 #include "parse/scene_loader.h"
@@ -64,9 +63,8 @@ void runPreview(const PreviewCommandOptions& options) {
         fmt::format("a sheet of {} frames of {}x{} would be {}x{} pixels; at most {} "
                     "each way: give a smaller --size or --count, or --columns",
                     frames.size(), width, height, layout.width, layout.height, kMaxSheetSide));
-  // The output folder must take the file before minutes go into rendering (nothing is
-  // written: the probe's temporary file is removed).
-  { AtomicFile probe(options.output, true); }
+  // The output folder must take the file before minutes go into rendering.
+  prepareOutputFolders({options.output}, options.quiet);
 
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
   const scene::Scene scene = scene::buildScene(description);

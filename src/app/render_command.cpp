@@ -74,11 +74,23 @@ void removeStaleTemporaryFiles(const sequence::FramePattern& pattern,
   }
 }
 
+// The file names of `frames`.
+std::vector<std::string> frameFileNames(const sequence::FramePattern& pattern,
+                                        const std::vector<int>& frames) {
+  std::vector<std::string> names;
+  names.reserve(frames.size());
+  for (int frame : frames) names.push_back(pattern.fileName(frame));
+  return names;
+}
+
 void runRender(const RenderCommandOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   // Everything that can be checked before any work is checked first.
-  const sequence::FramePattern pattern(options.output, SourceLoc{"--output", 0, 0});
+  // A name without a frame number is fine for a single frame (checked once the frames are
+  // known, below).
+  const sequence::FramePattern pattern(options.output, SourceLoc{"--output", 0, 0},
+                                       sequence::FramePattern::Placeholder::Optional);
   image::imageFormatFromPath(options.output);
   if (options.resume && options.overwrite)
     throw Error(SourceLoc{"--resume", 0, 0}, "--resume and --overwrite exclude each other");
@@ -94,6 +106,9 @@ void runRender(const RenderCommandOptions& options) {
                              : sequence::parseFrameList(options.frames, sampled.summary.frameCount);
   // The shard is chosen before anything on disk is looked at, so that the split never depends
   // on which frames exist already.
+  // One file name for several frames would write them all over each other; the whole
+  // selection counts, before the shard, since every shard would write the same name.
+  if (frames.size() != 1) pattern.requirePlaceholder();
   if (!options.shard.empty())
     frames = sequence::selectShard(frames, sequence::parseShard(options.shard));
 
@@ -138,6 +153,7 @@ void runRender(const RenderCommandOptions& options) {
     }
   }
 
+  prepareOutputFolders(frameFileNames(pattern, todo), options.quiet);
   removeStaleTemporaryFiles(pattern, todo);
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
   const scene::Scene scene = scene::buildScene(description);
@@ -212,7 +228,8 @@ void registerRenderCommand(CLI::App& app) {
   command
       ->add_option("-o,--output", options->output,
                    "Frame file pattern: a run of # (zero-padded frame number) or %04d, e.g. "
-                   "out/frame_####.exr")
+                   "out/frame_####.exr; a single frame (--frames 40) may be a plain name, "
+                   "still.png. Missing folders are created")
       ->required();
   command->add_option("--frames", options->frames,
                       "Frames to render: numbers, ranges and steps, e.g. 0-240, 0-240x4, "

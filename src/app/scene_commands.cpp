@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "app/command_support.h"
 #include "app/commands.h"
 #include "geometry/mesh_writer.h"
 #include "parse/scene_loader.h"
@@ -44,6 +45,8 @@ void runTessellate(const TessellateOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
+  // The output folder must take the file before the objects are tessellated.
+  prepareOutputFolders({options.output}, options.quiet);
   const scene::Scene scene = scene::buildScene(
       description, [&](size_t index, size_t count, const scene::SceneObject& object) {
         if (!options.quiet)

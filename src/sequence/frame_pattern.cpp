@@ -16,7 +16,7 @@ constexpr int kMaxWidth = 255;
 
 }  // namespace
 
-FramePattern::FramePattern(std::string pattern, const SourceLoc& loc)
+FramePattern::FramePattern(std::string pattern, const SourceLoc& loc, Placeholder placeholderRule)
     : pattern_(std::move(pattern)) {
   const std::string quoted = "'" + pattern_ + "'";
   int placeholders = 0;
@@ -84,15 +84,21 @@ FramePattern::FramePattern(std::string pattern, const SourceLoc& loc)
     }
   }
 
-  if (placeholders == 0)
-    throw Error(
-        loc, "the output pattern " + quoted + " has no frame number placeholder; use #### or %04d");
+  hasPlaceholder_ = placeholders > 0;
+  if (placeholderRule == Placeholder::Required) requirePlaceholder(loc);
   if (placeholders > 1)
     throw Error(loc, "the output pattern " + quoted + " has " + std::to_string(placeholders) +
                          " frame number placeholders; use exactly one (#### or %04d)");
 }
 
+void FramePattern::requirePlaceholder(const SourceLoc& loc) const {
+  if (!hasPlaceholder_)
+    throw Error(loc, "the output pattern '" + pattern_ +
+                         "' has no frame number placeholder; use #### or %04d");
+}
+
 std::string FramePattern::fileName(int frame) const {
+  if (!hasPlaceholder_) return prefix_;
   // printf's %0Nd: the sign, then zeros, then the digits, N characters in all at least.
   const long long value = frame;
   const std::string digits = std::to_string(value < 0 ? -value : value);

@@ -96,8 +96,19 @@ class FlypathCli : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   // Runs flypath with `args`, capturing its output streams and exit status.
-  RunResult run(const std::vector<std::string>& args) const {
-    std::string command = shellQuote(FLYPATH_BINARY);
+  RunResult run(const std::vector<std::string>& args) const { return runAs({}, args); }
+
+  // The same, as another user: `setpriv` with `setprivArgs` (e.g. --reuid=65534
+  // --regid=65534 --clear-groups) runs flypath; no arguments runs it directly.
+  RunResult runAs(const std::vector<std::string>& setprivArgs,
+                  const std::vector<std::string>& args) const {
+    std::string command;
+    if (!setprivArgs.empty()) {
+      command = "setpriv";
+      for (const std::string& arg : setprivArgs) command += " " + shellQuote(arg);
+      command += " ";
+    }
+    command += shellQuote(FLYPATH_BINARY);
     for (const std::string& arg : args) command += " " + shellQuote(arg);
     const fs::path out = root_ / "io" / "stdout";
     const fs::path err = root_ / "io" / "stderr";

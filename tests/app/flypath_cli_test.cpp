@@ -238,14 +238,15 @@ TEST_F(FlypathCli, MissingInputFileExitsWith2) {
   EXPECT_TRUE(workFiles().empty());
 }
 
-TEST_F(FlypathCli, OutputIntoAMissingFolderExitsWith1) {
-  const fs::path output = work_ / "missing" / "frames.csv";
+TEST_F(FlypathCli, OutputIntoAFolderThatIsAFileExitsWith1) {
+  writeFile(work_ / "blocker", "");
+  const fs::path output = work_ / "blocker" / "frames.csv";
   const RunResult r = run({"sample", examplePath("orbit.yaml"), "-o", output.string()});
   EXPECT_EQ(r.status, 1) << describe(r);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, output.string() + ": error: cannot write the file: the folder " +
-                       (work_ / "missing").string() + " does not exist\n");
-  EXPECT_TRUE(workFiles().empty());
+  EXPECT_EQ(r.err, output.string() + ": error: cannot write the file: " +
+                       (work_ / "blocker").string() + " is a file, not a folder\n");
+  EXPECT_EQ(workFiles(), std::set<std::string>{"blocker"});
 }
 
 // --- check -------------------------------------------------------------------------------

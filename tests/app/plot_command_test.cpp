@@ -200,14 +200,13 @@ TEST_F(PlotCommand, UnknownExtensionExitsWith2AndWritesNothing) {
   EXPECT_TRUE(temporaryFiles(work_).empty());
 }
 
-TEST_F(PlotCommand, MissingOutputFolderExitsWith1AndLeavesNoFile) {
-  const RunResult r = plot(orbit(), work_ / "missing" / "x.png");
+TEST_F(PlotCommand, OutputFolderThatIsAFileExitsWith1AndLeavesNoFile) {
+  writeFile(work_ / "blocker", "");
+  const RunResult r = plot(orbit(), work_ / "blocker" / "x.png");
   EXPECT_EQ(r.status, 1) << describe(r);
-  EXPECT_TRUE(contains(r.err, (work_ / "missing" / "x.png").string() + ": error: cannot write"))
-      << r.err;
-  EXPECT_TRUE(contains(r.err, "does not exist")) << r.err;
-  EXPECT_FALSE(fs::exists(work_ / "missing"));
-  EXPECT_TRUE(workFiles().empty());
+  EXPECT_EQ(r.err, (work_ / "blocker" / "x.png").string() + ": error: cannot write the file: " +
+                       (work_ / "blocker").string() + " is a file, not a folder\n");
+  EXPECT_EQ(workFiles(), std::set<std::string>{"blocker"});
   EXPECT_TRUE(temporaryFiles(work_).empty());
 }
 
@@ -430,15 +429,14 @@ TEST_F(PreviewCommand, UnknownExtensionExitsWith2BeforeRendering) {
   EXPECT_TRUE(temporaryFiles(work_).empty());
 }
 
-TEST_F(PreviewCommand, MissingFolderExitsWith1BeforeRendering) {
-  const RunResult r = preview(work_ / "missing" / "sheet.png", {"--count", "3"});
+TEST_F(PreviewCommand, OutputFolderThatIsAFileExitsWith1BeforeRendering) {
+  writeFile(work_ / "blocker", "");
+  const RunResult r = preview(work_ / "blocker" / "sub" / "sheet.png", {"--count", "3"});
   EXPECT_EQ(r.status, 1) << describe(r);
-  EXPECT_TRUE(contains(r.err, (work_ / "missing" / "sheet.png").string() + ": error: cannot write"))
-      << r.err;
-  EXPECT_FALSE(contains(r.err, "building the scene")) << r.err;
-  EXPECT_FALSE(contains(r.err, "preview frame")) << r.err;
-  EXPECT_FALSE(fs::exists(work_ / "missing"));
-  EXPECT_TRUE(workFiles().empty());
+  EXPECT_EQ(r.err, (work_ / "blocker" / "sub" / "sheet.png").string() +
+                       ": error: cannot write the file: " + (work_ / "blocker").string() +
+                       " is a file, not a folder\n");
+  EXPECT_EQ(workFiles(), std::set<std::string>{"blocker"});
   EXPECT_TRUE(temporaryFiles(work_).empty());
 }
 

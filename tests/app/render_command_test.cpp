@@ -160,13 +160,16 @@ TEST_F(RenderCommand, UnknownExtensionAndUnwritableFolderAreClearErrors) {
   EXPECT_NE(unknown.err.find("unknown image extension '.bmpx'; use .exr, .png, .jpg or .tif"),
             std::string::npos)
       << unknown.err;
-  // A folder that does not exist: the first frame cannot be written; exit 1, nothing left.
-  const RunResult missing =
+  // A file where the folder should be: exit 1 before anything is rendered, nothing left.
+  writeFile(work_ / "no", "");
+  const RunResult blocked =
       run({"render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(), "-o",
-           (work_ / "no" / "f_###.png").string(), "-q"});
-  EXPECT_EQ(missing.status, 1) << describe(missing);
-  EXPECT_NE(missing.err.find("cannot write the file"), std::string::npos) << missing.err;
-  EXPECT_TRUE(contents(work_).empty());
+           (work_ / "no" / "f_###.png").string()});
+  EXPECT_EQ(blocked.status, 1) << describe(blocked);
+  EXPECT_EQ(blocked.err, (work_ / "no" / "f_000.png").string() +
+                             ": error: cannot write the file: " + (work_ / "no").string() +
+                             " is a file, not a folder\n");
+  EXPECT_EQ(contents(work_).size(), 1u);
 }
 
 TEST_F(RenderCommand, BadOptionsExitWith2BeforeAnyWork) {

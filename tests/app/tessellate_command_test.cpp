@@ -95,11 +95,15 @@ TEST_F(TessellateCommand, UnknownExtensionExitsWith2BeforeAnyWork) {
   EXPECT_TRUE(workFiles().empty());
 }
 
-TEST_F(TessellateCommand, MissingOutputFolderExitsWith1) {
-  const RunResult r = run({"tessellate", exampleScene("torus.yaml"), "-o",
-                           (work_ / "no" / "such" / "out.obj").string()});
+TEST_F(TessellateCommand, OutputFolderThatIsAFileExitsWith1BeforeAnyWork) {
+  writeFile(work_ / "no", "");
+  const fs::path output = work_ / "no" / "such" / "out.obj";
+  const RunResult r = run({"tessellate", exampleScene("torus.yaml"), "-o", output.string()});
   EXPECT_EQ(r.status, 1) << describe(r);
-  EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, output.string() + ": error: cannot write the file: " + (work_ / "no").string() +
+                       " is a file, not a folder\n");
+  EXPECT_EQ(r.out, "");  // no table: nothing was tessellated
+  EXPECT_EQ(workFiles(), std::set<std::string>{"no"});
 }
 
 }  // namespace

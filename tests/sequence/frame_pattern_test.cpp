@@ -82,6 +82,37 @@ TEST(FramePattern, ErrorNoPlaceholder) {
             "use #### or %04d");
 }
 
+TEST(FramePattern, OptionalPlaceholderNamesOneFile) {
+  using enum FramePattern::Placeholder;
+  const FramePattern still("out/still.png", SourceLoc{"--output", 0, 0}, Optional);
+  EXPECT_FALSE(still.hasPlaceholder());
+  EXPECT_EQ(still.fileName(40), "out/still.png");
+  EXPECT_EQ(still.fileName(0), "out/still.png");
+  EXPECT_EQ(FramePattern("100%%.png", SourceLoc{}, Optional).fileName(3), "100%.png");
+  // requirePlaceholder() gives the Required error, at its own location.
+  EXPECT_EQ(errorText([&] {
+              still.requirePlaceholder(SourceLoc{"-o", 0, 0});
+            }),
+            "-o: error: the output pattern 'out/still.png' has no frame number placeholder; use "
+            "#### or %04d");
+  // With one, nothing changes.
+  const FramePattern numbered("f_####.png", SourceLoc{}, Optional);
+  EXPECT_TRUE(numbered.hasPlaceholder());
+  EXPECT_NO_THROW(numbered.requirePlaceholder());
+  EXPECT_EQ(numbered.fileName(40), "f_0040.png");
+  // The other errors stay errors.
+  EXPECT_EQ(errorText([] {
+              FramePattern("a_#_#.png", SourceLoc{"--output", 0, 0}, Optional);
+            }),
+            "--output: error: the output pattern 'a_#_#.png' has 2 frame number placeholders; "
+            "use exactly one (#### or %04d)");
+  EXPECT_EQ(errorText([] {
+              FramePattern("a_%s.png", SourceLoc{"--output", 0, 0}, Optional);
+            }),
+            "--output: error: the output pattern 'a_%s.png' has an unsupported conversion '%s'; "
+            "use %d or %0Nd for the frame number and %% for a literal %");
+}
+
 TEST(FramePattern, ErrorSeveralPlaceholders) {
   EXPECT_EQ(patternError("shot##/frame_####.exr"),
             "--output: error: the output pattern 'shot##/frame_####.exr' has 2 frame number "
