@@ -1,6 +1,7 @@
 # One library per module; dependencies point one way:
 # core <- spline (GLM only) <- path, geometry (Assimp) <- scene <- render (Embree, TBB)
-#      <- image (OpenImageIO), sequence, plot (Cairo; path, geometry) <- parse (YAML) <- app.
+#      <- image (OpenImageIO), sequence, plot (Cairo; path, geometry) <- viewer (three.js page)
+#      <- parse (YAML) <- app.
 add_subdirectory(core)
 add_subdirectory(spline)
 add_subdirectory(geometry)
@@ -10,5 +11,6 @@ add_subdirectory(sequence)
 add_subdirectory(scene)
 add_subdirectory(render)
 add_subdirectory(plot)
+add_subdirectory(viewer)
 add_subdirectory(parse)
 add_subdirectory(app)

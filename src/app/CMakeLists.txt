@@ -10,7 +10,7 @@ add_library(flypath_app
   sample_table.cpp)
 target_include_directories(flypath_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_app
-  PUBLIC flypath_parse flypath_path flypath_render flypath_image flypath_plot flypath_sequence
+  PUBLIC flypath_parse flypath_path flypath_render flypath_image flypath_plot flypath_viewer flypath_sequence
     flypath_core
     CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json flypath_warnings)

@@ -1,9 +1,12 @@
 # Triangles: tessellation of NURBS surfaces, primitive shapes, mesh files in and out. No YAML,
-# no Embree. The only module that knows Assimp.
+# no Embree. The only module that knows Assimp and meshoptimizer (decimation for previews).
 find_package(assimp REQUIRED)
+find_package(meshoptimizer REQUIRED)
 
 add_library(flypath_geometry
+  mesh_distance.cpp
   mesh_import.cpp
+  mesh_simplify.cpp
   mesh_welding.cpp
   mesh_writer.cpp
   nurbs_shapes.cpp
@@ -13,4 +16,4 @@ add_library(flypath_geometry
 target_include_directories(flypath_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_geometry
   PUBLIC flypath_spline flypath_core flypath_glm
-  PRIVATE assimp::assimp flypath_warnings)
+  PRIVATE assimp::assimp meshoptimizer::meshoptimizer flypath_warnings)

@@ -1,7 +1,9 @@
 if(FLYPATH_BUILD_TESTS)
   flypath_add_test(geometry_test
     SOURCES
+      mesh_distance_test.cpp
       mesh_import_test.cpp
+      mesh_simplify_test.cpp
       mesh_welding_test.cpp
       mesh_writer_test.cpp
       nurbs_shapes_test.cpp
