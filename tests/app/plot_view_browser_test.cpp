@@ -211,25 +211,47 @@ TEST_F(PlotViewBrowser, OrbitViewDrawsThePathAndTheSceneWhereTheyProject) {
   const std::vector<Rect> overlays = overlayRects(ready);
   const Image& shot = page.screenshot;
 
-  // The curve (viridis) within two pixels of every frame's position not under a panel.
+  // The curve (viridis) within two pixels of every frame's position that is not under a panel
+  // nor hidden by an object (the scene's signed distance along the line of sight).
+  const auto sceneDistance = [](const glm::dvec3& p) {
+    const double ball = glm::length(p - glm::dvec3(0, 0, 1)) - 2.0;
+    const double moon = glm::length(p - glm::dvec3(6, 4, 2.5)) - 1.0;
+    const double ring =
+        glm::length(glm::dvec2(glm::length(glm::dvec2(p.x, p.y)) - 5.0, p.z - 0.2)) - 0.6;
+    return std::min({ball, moon, ring});
+  };
+  const glm::dvec3 eye = v3(orbit["eye"]);
+  const auto hidden = [&](const glm::dvec3& p) {
+    for (int i = 1; i < 2000; ++i)
+      if (sceneDistance(eye + (i / 2000.0) * (p - eye)) < 0.0) return true;
+    return false;
+  };
   const Json data = viewData(readFile(html));
   int checked = 0, drawn = 0;
   for (const Json& frame : data["frames"]) {
     const glm::dvec2 q = toPixel(v3(frame["position"]));
     if (q.x < 3 || q.y < 3 || q.x > 956 || q.y > 536 || underOverlay(overlays, q.x, q.y, 4))
       continue;
+    if (hidden(v3(frame["position"]))) continue;
+    // The camera marker (frame 40) and the numbers of the ticks are drawn over the curve.
+    const int f = frame["frame"], ticks = data["tickEvery"];
+    if (std::abs(f - 40) <= 2 || std::min(f % ticks, ticks - f % ticks) <= 4) continue;
     ++checked;
     double best = 1e9;
     for (int dy = -2; dy <= 2; ++dy)
       for (int dx = -2; dx <= 2; ++dx)
         best = std::min(best, flypath::plot::distanceToViridis(
                                   shot.at(int(std::lround(q.x)) + dx, int(std::lround(q.y)) + dy)));
-    if (best < 25) ++drawn;
+    if (best < 25)
+      ++drawn;
+    else
+      std::printf("no curve at frame %d (%.1f, %.1f): %.1f from viridis\n", int(frame["frame"]),
+                  q.x, q.y, best);
   }
   std::printf("curve found at %d of the %d frame positions checked\n", drawn, checked);
-  EXPECT_GT(checked, 100);
-  // The ball in the middle may hide a few frames' stretch of the curve from this side.
-  EXPECT_GE(drawn, checked * 9 / 10);
+  EXPECT_GT(checked, 80);
+  // A frustum's edge may still cross the curve at a frame or two.
+  EXPECT_GE(drawn, checked * 97 / 100);
 
   // The scene: the objects' centres are white (emitters), the empty corners of the window
   // black (the scene's background).

@@ -134,7 +134,7 @@
   const curvePoints = [];
   for (let i = 0; i < curve.positions.length; i += 3)
     curvePoints.push(new THREE.Vector3(curve.positions[i], curve.positions[i + 1], curve.positions[i + 2]));
-  const tubeRadius = 0.0035 * radius;
+  const tubeRadius = 0.005 * radius;
   (function drawCurve() {
     // A tube along the sampled points themselves (a polyline, nothing re-splined), one ring of
     // vertices per sample in that sample's speed colour.
@@ -498,8 +498,8 @@
       measure.count += 1;
       if (now >= measure.until) {
         const seconds = (now - measure.start) / 1000;
-        console.log('flypath-view fps ' + (measure.count / seconds).toFixed(1) + ' (' + measure.count +
-          ' frames in ' + seconds.toFixed(2) + ' s, ' + width + 'x' + height + ')');
+        console.log('flypath-view fps: ' + measure.count + ' frames in ' + seconds.toFixed(2) + ' s = ' +
+          (measure.count / seconds).toFixed(1) + ' frames per second at ' + width + 'x' + height);
         measure = null;
       } else requestDraw();
     }
@@ -533,9 +533,13 @@
   const params = readFragment();
   if (params.has('play') || params.has('fps')) setPlaying(true);
   if (params.has('fps')) {
+    // Counted from a second after loading, once the window has its size.
     const seconds = Math.max(0.5, parseFloat(params.get('fps')) || 5);
-    const start = performance.now();
-    measure = { start: start, until: start + seconds * 1000, count: 0 };
+    setTimeout(() => {
+      const start = performance.now();
+      measure = { start: start, until: start + seconds * 1000, count: 0 };
+      requestDraw();
+    }, 1000);
   }
   requestDraw();
 })();
