@@ -18,6 +18,7 @@ scene="$root/scenes/demo.yaml"
 "$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-144x2 --spp 8 \
   --overwrite
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-plot.png"
+"$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-view.html"
 "$flypath" preview "$scene" "$path" -o "$out/flythrough-sheet.png"
 echo
 echo "demo: written to $out:"
@@ -25,6 +26,7 @@ echo "  frames/frame_0000.png ... frame_0144.png  every second frame of the flyt
 echo "  flythrough.csv  per-frame cameras (frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed)"
 echo "  flythrough-plot.png   the path: views, speed, gaze, frustums, scene, speed and curvature charts"
 echo "  flythrough-sheet.png  contact sheet: 12 evenly spaced frames, fast preview renders"
+echo "  flythrough-view.html  the path in 3D in a browser (open it; #frame=40&view=camera looks through the camera)"
 if command -v ffmpeg >/dev/null 2>&1; then
   ffmpeg -loglevel error -y -framerate 12 -pattern_type glob -i "$out/frames/frame_*.png" \
     -pix_fmt yuv420p "$out/flythrough.mp4"
