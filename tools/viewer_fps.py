@@ -3,7 +3,10 @@
 chromium, WebGL on the CPU (SwiftShader): opens view.html#fps=SECONDS (the page plays the path
 and counts its requestAnimationFrame draws over that time), prints the page's report.
 
-  tools/viewer_fps.py view.html [--seconds 5] [--size 1280x720] [--fragment frame=0]
+  tools/viewer_fps.py view.html [--seconds 5] [--size 1280x863] [--fragment view=camera]
+
+--size is chromium's window; the page gets it less the window chrome (143 pixels of height
+here in headless mode: 1280x863 gives a 1280x720 page). The report names the page's size.
 
 Debian's /usr/bin/python3, standard library only. Chromium stays open through its DevTools
 pipe (--remote-debugging-pipe) until the page has reported, then is closed.
@@ -37,19 +40,22 @@ def main():
     from_browser_r, from_browser_w = os.pipe()
     profile = tempfile.mkdtemp(prefix="flypath-fps-")
 
+    # Copies above 4 first, so that neither end already sits on 3 or 4 (dup2 onto itself would
+    # keep the close-on-exec flag).
+    theirs = [os.dup(to_browser_r), os.dup(from_browser_w)]
+
     def child_fds():
-        os.dup2(to_browser_r, 3)
-        os.dup2(from_browser_w, 4)
+        os.dup2(theirs[0], 3)
+        os.dup2(theirs[1], 4)
 
     command = [args.chromium, "--headless", "--no-sandbox", "--disable-gpu", "--use-gl=angle",
                "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--hide-scrollbars",
                "--no-first-run", "--enable-logging=stderr", "--v=0", "--remote-debugging-pipe",
                "--user-data-dir=" + profile, "--window-size=%s,%s" % (width, height), url]
     browser = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                               preexec_fn=child_fds, pass_fds=(to_browser_r, from_browser_w),
-                               text=True)
-    os.close(to_browser_r)
-    os.close(from_browser_w)
+                               preexec_fn=child_fds, close_fds=False, text=True)
+    for fd in [to_browser_r, from_browser_w] + theirs:
+        os.close(fd)
     report = None
     problems = []
     deadline = time.time() + args.seconds + 60
