@@ -5,7 +5,10 @@ if(FLYPATH_BUILD_TESTS)
       basis_test.cpp
       bezier_test.cpp
       bspline_curve_test.cpp
+      circular_arc_test.cpp
+      interpolation_test.cpp
       knots_test.cpp
+      monotone_cubic_test.cpp
       nurbs_curve_test.cpp
       nurbs_surface_test.cpp
       reference_test.cpp
