@@ -96,6 +96,10 @@ void warnAboutFallbacks(const path::SampledPath& sampled, const path::CameraPath
                      " degrees from the previous frame at frame(s) " + frameList(s.gazeJumpFrames) +
                      (path.camera.lookAt ? " (the camera passes close to its look-at point)"
                                          : " (a cusp or a sharp turn in the curve)"));
+  if (!s.targetReachedFrames.empty())
+    printWarning(path.source.lookAt, "the camera reaches its look-at target at frame(s) " +
+                                         frameList(s.targetReachedFrames) +
+                                         "; it looks along its motion there");
 }
 
 }  // namespace flypath::app

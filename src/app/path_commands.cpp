@@ -59,7 +59,7 @@ void registerSampleCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "sample",
       "Sample a camera path per frame: position, gaze, up and speed as CSV or JSON.\n"
-      "CSV columns: frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed (frame f at time f/fps).");
+      "CSV columns: frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed,fov (frame f at time f/fps).");
   command->add_option("path", options->pathFile, "Camera path file (paths/*.yaml)")->required();
   command
       ->add_option("--format", options->format,

@@ -11,9 +11,9 @@ void writeSampleCsv(std::ostream& out, const path::SampledPath& sampled) {
   for (const path::CameraFrame& f : sampled.frames)
     fmt::print(out,
                "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-               "{:.17g},{:.17g},{:.17g},{:.17g}\n",
+               "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
                f.frame, f.timeSeconds, f.t, f.s, f.position.x, f.position.y, f.position.z, f.gaze.x,
-               f.gaze.y, f.gaze.z, f.up.x, f.up.y, f.up.z, f.speed);
+               f.gaze.y, f.gaze.z, f.up.x, f.up.y, f.up.z, f.speed, f.fovYDegrees);
 }
 
 void writeSampleJson(std::ostream& out, const path::SampledPath& sampled,
@@ -33,27 +33,40 @@ void writeSampleJson(std::ostream& out, const path::SampledPath& sampled,
       {"frame_count", s.frameCount},
       {"min_speed", s.minSpeed},
       {"max_speed", s.maxSpeed},
-      {"fov", path.camera.fovYDegrees},
+      {"closed", path.closed()},
+      {"fov", sampled.frames.front().fovYDegrees},
+      {"fov_min", s.minFovYDegrees},
+      {"fov_max", s.maxFovYDegrees},
+      {"waypoints", path.travel.waypoints.size()},
       {"velocity_fallback_frames", s.velocityFallbackFrames},
       {"near_vertical_frames", s.nearVerticalFrames},
       {"gaze_jump_frames", s.gazeJumpFrames},
+      {"target_reached_frames", s.targetReachedFrames},
   };
   nlohmann::ordered_json frames = nlohmann::ordered_json::array();
   for (const path::CameraFrame& f : sampled.frames) {
-    frames.push_back({{"frame", f.frame},
-                      {"time", f.timeSeconds},
-                      {"t", f.t},
-                      {"s", f.s},
-                      {"x", f.position.x},
-                      {"y", f.position.y},
-                      {"z", f.position.z},
-                      {"gx", f.gaze.x},
-                      {"gy", f.gaze.y},
-                      {"gz", f.gaze.z},
-                      {"ux", f.up.x},
-                      {"uy", f.up.y},
-                      {"uz", f.up.z},
-                      {"speed", f.speed}});
+    nlohmann::ordered_json frame = {{"frame", f.frame},
+                                    {"time", f.timeSeconds},
+                                    {"t", f.t},
+                                    {"s", f.s},
+                                    {"x", f.position.x},
+                                    {"y", f.position.y},
+                                    {"z", f.position.z},
+                                    {"gx", f.gaze.x},
+                                    {"gy", f.gaze.y},
+                                    {"gz", f.gaze.z},
+                                    {"ux", f.up.x},
+                                    {"uy", f.up.y},
+                                    {"uz", f.up.z},
+                                    {"speed", f.speed},
+                                    {"fov", f.fovYDegrees},
+                                    {"roll", f.rollDegrees}};
+    if (f.target) {
+      frame["tx"] = f.target->x;
+      frame["ty"] = f.target->y;
+      frame["tz"] = f.target->z;
+    }
+    frames.push_back(std::move(frame));
   }
   json["frames"] = std::move(frames);
   // nlohmann writes doubles in the shortest form that reads back exactly.
@@ -87,18 +100,28 @@ std::string describeSummary(const path::SampledPath& sampled, const path::Camera
       "  curve      {}, order {}, {} control points, parameter domain [{:g}, {:g}]\n",
       path::curveTypeName(path.curve.type()), path.curve.order(), path.curve.controlPoints().size(),
       path.curve.domain().begin, path.curve.domain().end);
+  if (!path.travel.waypoints.empty())
+    text += fmt::format("  waypoints  {}{}\n", path.travel.waypoints.size(),
+                        path.travel.keys ? ", timed" : "");
+  if (path.closed()) text += "  loop       closed (the frame after the last is frame 0)\n";
   text += fmt::format("  length     {:.6g} units\n", s.length);
   text += fmt::format("  timing     {}, easing {}\n", path::timingName(path.timing),
                       path::easingName(path.easing));
   text += fmt::format("  frames     {} (0-{}) at {:g} fps, duration {:.6g} s\n", s.frameCount,
                       s.frameCount - 1, s.fps, s.durationSeconds);
   text += fmt::format("  speed      {:.6g} to {:.6g} units/s\n", s.minSpeed, s.maxSpeed);
-  text += fmt::format("  camera     fov {:g} deg, {}, roll {:g} deg\n", path.camera.fovYDegrees,
-                      path.camera.lookAt
+  const auto range = [](const path::Track& track) {
+    return track.animated() ? fmt::format("{:g} to {:g} ({} keys)", track.minValue(),
+                                          track.maxValue(), track.keys().size())
+                            : fmt::format("{:g}", track.minValue());
+  };
+  text += fmt::format("  camera     fov {} deg, {}, roll {} deg\n", range(path.camera.fovYDegrees),
+                      path.camera.target ? std::string("looking at a moving target")
+                      : path.camera.lookAt
                           ? fmt::format("looking at [{:g}, {:g}, {:g}]", path.camera.lookAt->x,
                                         path.camera.lookAt->y, path.camera.lookAt->z)
                           : std::string("looking along the velocity"),
-                      path.camera.rollDegrees);
+                      range(path.camera.rollDegrees));
   text += fmt::format("  fallbacks  vanishing velocity: {}; near-vertical gaze: {}\n",
                       frameList(s.velocityFallbackFrames), frameList(s.nearVerticalFrames));
   text += fmt::format("  gaze jumps {} (turns of more than {:g} degrees in one frame)\n",

@@ -11,7 +11,7 @@
 
 namespace flypath::app {
 
-inline constexpr const char* kSampleCsvHeader = "frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed";
+inline constexpr const char* kSampleCsvHeader = "frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed,fov";
 
 void writeSampleCsv(std::ostream& out, const path::SampledPath& sampled);
 void writeSampleJson(std::ostream& out, const path::SampledPath& sampled,

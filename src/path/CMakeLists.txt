@@ -2,6 +2,7 @@
 add_library(flypath_path
   camera_frame.cpp
   camera_path.cpp
+  track.cpp
   frame_sampler.cpp
   path_curve.cpp
   up_vector.cpp)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -18,6 +20,10 @@ struct CameraFrame {
   double speed = 0.0;                // |dp/dtime|, scene units per second
   double fovYDegrees = 50.0;         // vertical field of view at this frame, edge to edge
   double rollDegrees = 0.0;          // the roll applied to `up`, about the gaze (banks right)
+  // The look-at point at this frame: the fixed camera.look.at, or the moving target's position.
+  std::optional<glm::dvec3> target;
+  // The camera reached its moving target here (zero distance): the gaze is the velocity's.
+  bool targetReached = false;
   // The velocity vanished here and the gaze is its limit direction (see frame_sampler.h).
   bool velocityFallback = false;
   // The up vector is not level: the gaze was near the world up axis, so the up was carried

@@ -50,34 +50,80 @@ std::optional<glm::dvec3> limitDirection(const PathCurve& curve, double t, doubl
   return std::nullopt;
 }
 
-struct Progress {
-  double t = 0.0;
-  double s = 0.0;
-  double speed = 0.0;
-};
+// The signed angle about the unit `axis` that turns `from` onto `to` (both orthogonal to it).
+double angleAbout(const glm::dvec3& axis, const glm::dvec3& from, const glm::dvec3& to) {
+  return std::atan2(glm::dot(glm::cross(from, to), axis), glm::dot(from, to));
+}
+
+// On a closed loop: the up that the frame after the last (back at the start) would get,
+// carried and levelled like any frame, is turned about the gaze from frame 0's by some angle;
+// turn frame f's up by f/N of the way back so the loop closes without a jump. Nothing to do
+// when the gaze itself does not come back (a look-at target that does not loop).
+void distributeHolonomy(const CameraPath& path, const spline::ArcLengthTable& arcLength,
+                        SampledPath& result, const glm::dvec3& lastGaze, const glm::dvec3& lastUp,
+                        double maxLevellingTurn) {
+  std::vector<CameraFrame>& frames = result.frames;
+  const glm::dvec3 firstGaze = frames.front().gaze;
+  glm::dvec3 endGaze = firstGaze;
+  if (frames.front().target) {
+    const glm::dvec3 end = path.curve.evaluate(path.curve.domain().end, 0).position;
+    const glm::dvec3 toTarget = frames.front().target.value() - end;
+    if (glm::length(toTarget) > 0.0) endGaze = glm::normalize(toTarget);
+  } else {
+    const glm::dvec3 velocity = motionAt(path, arcLength, path.durationSeconds()).curve.first;
+    if (glm::length(velocity) > 0.0) endGaze = glm::normalize(velocity);
+  }
+  if (glm::dot(endGaze, firstGaze) < std::cos(std::numbers::pi / 180.0)) return;
+  glm::dvec3 up = carryUp(lastGaze, lastUp, endGaze);
+  up = levelUp(endGaze, up, path.camera.worldUp, maxLevellingTurn).up;
+  up = carryUp(endGaze, up, firstGaze);
+  const double angle = angleAbout(firstGaze, up, frames.front().up);
+  if (std::abs(angle) < 1e-15) return;
+  const double frameCount = static_cast<double>(frames.size());
+  for (CameraFrame& frame : frames) {
+    const double turn = angle * frame.frame / frameCount * 180.0 / std::numbers::pi;
+    frame.up = applyRoll(frame.gaze, frame.up, turn);
+  }
+}
 
 }  // namespace
 
-PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLength, double x,
-                    int derivCount, int* spanHint) {
-  const spline::ParamRange domain = path.curve.domain();
+PathMotion motionAlong(const PathCurve& curve, const spline::ArcLengthTable& arcLength,
+                       const CurveTravel& travel, Timing timing, Easing easing,
+                       double durationSeconds, double timeSeconds, int derivCount, int* spanHint) {
+  const spline::ParamRange domain = curve.domain();
   const double length = arcLength.length();
-  x = std::clamp(x, 0.0, 1.0);
-  const double eased = ease(path.easing, x);
-  const double slope = easeSlope(path.easing, x) / path.durationSeconds();  // d(eased)/dtime
-  PathMotion motion;
-  if (path.timing == Timing::ArcLength) {
-    motion.s = x >= 1.0 ? length : eased * length;
-    motion.t = x >= 1.0 ? domain.end : arcLength.parameterAt(motion.s);
+  const double time = std::clamp(timeSeconds, 0.0, durationSeconds);
+  const bool atEnd = time >= durationSeconds;
+  // Progress along the curve (s or t) and its rate per second.
+  double progress = 0.0;
+  double rate = 0.0;
+  if (travel.keys) {
+    progress = travel.keys->value(time);
+    rate = travel.keys->slope(time);
   } else {
-    motion.t = x >= 1.0 ? domain.end : domain.begin + eased * domain.length();
+    const double x = time / durationSeconds;
+    const double whole = timing == Timing::ArcLength ? length : domain.length();
+    progress = ease(easing, x) * whole + (timing == Timing::ArcLength ? 0.0 : domain.begin);
+    rate = easeSlope(easing, x) * whole / durationSeconds;
+  }
+  PathMotion motion;
+  if (timing == Timing::ArcLength) {
+    motion.s = atEnd ? length : std::clamp(progress, 0.0, length);
+    motion.t = atEnd ? domain.end : arcLength.parameterAt(motion.s);
+  } else {
+    motion.t = atEnd ? domain.end : std::clamp(progress, domain.begin, domain.end);
     motion.s = arcLength.arcLengthAt(motion.t);
   }
-  motion.curve = path.curve.evaluate(motion.t, std::max(derivCount, 1), spanHint);
-  motion.speed = path.timing == Timing::ArcLength
-                     ? length * slope
-                     : glm::length(motion.curve.first) * domain.length() * slope;
+  motion.curve = curve.evaluate(motion.t, std::max(derivCount, 1), spanHint);
+  motion.speed = timing == Timing::ArcLength ? rate : glm::length(motion.curve.first) * rate;
   return motion;
+}
+
+PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLength,
+                    double timeSeconds, int derivCount, int* spanHint) {
+  return motionAlong(path.curve, arcLength, path.travel, path.timing, path.easing,
+                     path.durationSeconds(), timeSeconds, derivCount, spanHint);
 }
 
 SampledPath samplePath(const CameraPath& path) {
@@ -100,6 +146,10 @@ SampledPath samplePath(const CameraPath& path) {
   const double duration = path.durationSeconds();
   const double speedScale = length / domain.length();  // typical |dp/dt|
   const double maxLevellingTurn = kLevellingDegreesPerSecond * std::numbers::pi / 180.0 / path.fps;
+  const std::optional<LookTarget>& target = path.camera.target;
+  std::optional<spline::ArcLengthTable> targetArcLength;
+  if (target) targetArcLength = target->curve.arcLengthTable();
+  int targetSpanHint = -1;
   SampledPath result;
   result.frames.reserve(static_cast<size_t>(frameCount));
   int spanHint = -1;
@@ -110,9 +160,9 @@ SampledPath samplePath(const CameraPath& path) {
     CameraFrame frame;
     frame.frame = f;
     frame.timeSeconds = f / path.fps;
-    // Progress x in [0, 1], exact at both ends.
-    const double x = (f == frameCount - 1) ? 1.0 : static_cast<double>(f) / (frameCount - 1);
-    const PathMotion motion = motionAt(path, arcLength, x, 1, &spanHint);
+    // The last frame of an open path is exactly the end of the curve.
+    const double time = (f == frameCount - 1 && !path.closed()) ? duration : f / path.fps;
+    const PathMotion motion = motionAt(path, arcLength, time, 1, &spanHint);
     frame.t = motion.t;
     frame.s = motion.s;
     frame.speed = motion.speed;
@@ -121,8 +171,21 @@ SampledPath samplePath(const CameraPath& path) {
     const double curveSpeed = glm::length(d.first);  // |dp/dt|
 
     // Gaze.
-    if (path.camera.lookAt) {
-      const glm::dvec3 toTarget = *path.camera.lookAt - frame.position;
+    if (target) {
+      const PathMotion at =
+          motionAlong(target->curve, *targetArcLength, target->travel, path.timing, path.easing,
+                      duration, time, 1, &targetSpanHint);
+      frame.target = at.curve.position;
+    } else if (path.camera.lookAt) {
+      frame.target = *path.camera.lookAt;
+    }
+    const glm::dvec3 toTarget = frame.target ? *frame.target - frame.position : glm::dvec3(0.0);
+    const bool targetReached = target && !(glm::length(toTarget) > 1e-9 * std::max(extent, 1.0));
+    if (targetReached) {
+      frame.targetReached = true;
+      result.summary.targetReachedFrames.push_back(f);
+    }
+    if (frame.target && !targetReached) {
       if (!(glm::length(toTarget) > 1e-9 * std::max(extent, 1.0)))
         throw Error(path.source.lookAt,
                     "camera.look.at is on the path: the camera reaches it at frame " +
@@ -169,14 +232,20 @@ SampledPath samplePath(const CameraPath& path) {
     frame.nearVertical = !levelled.levelled;
     previousGaze = frame.gaze;
     previousUp = up;
-    frame.fovYDegrees = path.camera.fovYDegrees;
-    frame.rollDegrees = path.camera.rollDegrees;
-    frame.up = applyRoll(frame.gaze, up, frame.rollDegrees);
-    frame.right = glm::cross(frame.gaze, frame.up);
+    frame.up = up;  // before the loop's correction and the roll (applied below)
+    frame.fovYDegrees = path.camera.fovYDegrees.valueAt(frame.timeSeconds);
+    frame.rollDegrees = path.camera.rollDegrees.valueAt(frame.timeSeconds);
 
     if (frame.velocityFallback) result.summary.velocityFallbackFrames.push_back(f);
     if (frame.nearVertical) result.summary.nearVerticalFrames.push_back(f);
     result.frames.push_back(frame);
+  }
+
+  if (path.closed() && frameCount > 1)
+    distributeHolonomy(path, arcLength, result, previousGaze, previousUp, maxLevellingTurn);
+  for (CameraFrame& frame : result.frames) {
+    frame.up = applyRoll(frame.gaze, frame.up, frame.rollDegrees);
+    frame.right = glm::cross(frame.gaze, frame.up);
   }
 
   PathSummary& summary = result.summary;
@@ -186,9 +255,13 @@ SampledPath samplePath(const CameraPath& path) {
   summary.frameCount = frameCount;
   summary.minSpeed = std::numeric_limits<double>::infinity();
   summary.maxSpeed = 0.0;
+  summary.minFovYDegrees = std::numeric_limits<double>::infinity();
+  summary.maxFovYDegrees = 0.0;
   for (const CameraFrame& frame : result.frames) {
     summary.minSpeed = std::min(summary.minSpeed, frame.speed);
     summary.maxSpeed = std::max(summary.maxSpeed, frame.speed);
+    summary.minFovYDegrees = std::min(summary.minFovYDegrees, frame.fovYDegrees);
+    summary.maxFovYDegrees = std::max(summary.maxFovYDegrees, frame.fovYDegrees);
   }
   return result;
 }

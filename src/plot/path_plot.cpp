@@ -626,11 +626,11 @@ void drawGazeGlyphs(cairo_t* cr, const Project& project, const PlotData& data) {
 // small triangle on its top edge pointing up (as modelling programs draw cameras).
 void drawFrustums(cairo_t* cr, const Project& project, const PlotData& data) {
   const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
-  const double tanY = std::tan(0.5 * data.input.path->camera.fovYDegrees * M_PI / 180.0);
-  const double tanX = tanY * data.input.frustumAspect;
   const double d = data.glyphLength;
   for (size_t f = 0; f < frames.size(); f += static_cast<size_t>(data.gazeEvery)) {
     const path::CameraFrame& c = frames[f];
+    const double tanY = std::tan(0.5 * c.fovYDegrees * M_PI / 180.0);
+    const double tanX = tanY * data.input.frustumAspect;
     const glm::dvec3 centre = c.position + d * c.gaze;
     const glm::dvec3 corners[4] = {
         centre + d * (-tanX * c.right + tanY * c.up), centre + d * (tanX * c.right + tanY * c.up),
@@ -1021,10 +1021,12 @@ void drawTitle(cairo_t* cr, const PlotData& data) {
     timing += fmt::format(", ease {}", path::easingName(path.easing));
   const std::string line = fmt::format(
       "{}  |  length {} units  |  {} s at {:g} fps  |  {}  |  {}  |  speed {} ... "
-      "{} units/s  |  fov {:g} deg",
+      "{} units/s  |  fov {} deg",
       curveDescription(path), quantity(s.length), quantity(s.durationSeconds), s.fps,
       count(size_t(s.frameCount), "frame"), timing, quantity(s.minSpeed), quantity(s.maxSpeed),
-      path.camera.fovYDegrees);
+      s.minFovYDegrees == s.maxFovYDegrees
+          ? fmt::format("{:g}", s.minFovYDegrees)
+          : fmt::format("{:g} ... {:g}", s.minFovYDegrees, s.maxFovYDegrees));
   // As large as fits the width, from 12 down to 8 points.
   double size = 12.0;
   while (size > 8.0 && textWidth(cr, line, TextStyle{size, false, kInk}) > r.width) size -= 0.5;

@@ -40,9 +40,8 @@ std::vector<CurveSample> sampleForPlot(const path::CameraPath& path,
         s.curvature = curvature(path.curve.evaluate(s.t, 2));
       } else {
         // Between frames, the motion at that time exactly (timing, easing, arc length).
-        const double x = (static_cast<double>(f) + static_cast<double>(k) / perGap) / gaps;
-        const path::PathMotion motion = path::motionAt(path, arcLength, x, 2);
-        s.timeSeconds = x * path.durationSeconds();
+        s.timeSeconds = (static_cast<double>(f) + static_cast<double>(k) / perGap) / path.fps;
+        const path::PathMotion motion = path::motionAt(path, arcLength, s.timeSeconds, 2);
         s.t = motion.t;
         s.position = motion.curve.position;
         s.speed = motion.speed;

@@ -22,9 +22,10 @@ namespace flypath::testing {
 
 namespace fs = std::filesystem;
 
-const char* const kHeader = "frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed";
+const char* const kHeader = "frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed,fov";
 const std::vector<std::string> kColumns = {"frame", "time", "t",  "s",  "x",  "y",  "z",
-                                           "gx",    "gy",   "gz", "ux", "uy", "uz", "speed"};
+                                           "gx",    "gy",   "gz", "ux", "uy", "uz", "speed",
+                                           "fov"};
 
 inline std::string examplePath(const std::string& name) {
   return std::string(FLYPATH_SOURCE_DIR) + "/paths/" + name;

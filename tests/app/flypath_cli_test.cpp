@@ -46,7 +46,7 @@ TEST_F(FlypathCli, SampleCsvHasTheExactHeaderAndOneParsableRowPerFrame) {
   double previousS = -1.0;
   for (size_t j = 1; j < rows.size(); ++j) {
     const std::vector<std::string> fields = split(rows[j], ',');
-    ASSERT_EQ(fields.size(), 14u) << rows[j];
+    ASSERT_EQ(fields.size(), 15u) << rows[j];
     std::vector<double> v;
     for (const std::string& field : fields) {
       v.push_back(parseNumber(field));
@@ -132,7 +132,9 @@ TEST_F(FlypathCli, SampleJsonHasTheSummaryAndTheSameFramesAsCsv) {
   for (size_t j = 0; j < frames.size(); ++j) {
     const std::vector<std::string> fields = split(rows[j + 1], ',');
     ASSERT_EQ(fields.size(), kColumns.size());
-    ASSERT_EQ(frames[j].size(), kColumns.size()) << frames[j].dump();
+    // The CSV's columns and the roll.
+    ASSERT_EQ(frames[j].size(), kColumns.size() + 1) << frames[j].dump();
+    EXPECT_EQ(frames[j]["roll"].get<double>(), 0.0);
     for (size_t c = 0; c < kColumns.size(); ++c) {
       ASSERT_TRUE(frames[j].contains(kColumns[c])) << frames[j].dump();
       EXPECT_EQ(frames[j][kColumns[c]].get<double>(), parseNumber(fields[c]))
@@ -225,8 +227,8 @@ TEST_F(FlypathCli, EveryProblemIsReported) {
             file + ":1:1: error: unknown key 'fsp' in the path; did you mean 'fps'?\n" + file +
                 ":1:1: error: missing key 'fps'\n" + file +
                 ":2:9: error: frames 1 is out of range; a path has 2 to 10000000 frames\n" + file +
-                ":3:15: error: curve.type 'bsplin' is not known; it must be 'bezier', 'bspline' "
-                "or 'nurbs' (did you mean 'bspline'?)\n");
+                ":3:15: error: curve.type 'bsplin' is not known; it must be 'bezier', 'bspline', "
+                "'nurbs', 'interpolate' or 'orbit' (did you mean 'bspline'?)\n");
   EXPECT_EQ(workFiles(), std::set<std::string>{"bad.yaml"});
 }
 

@@ -70,11 +70,11 @@ camera:
   EXPECT_EQ(path.curve.weights(), (std::vector<double>{1, 2, 0.5, 1}));
   ASSERT_EQ(path.curve.controlPoints().size(), 4u);
   EXPECT_EQ(path.curve.controlPoints()[3], glm::dvec3(3, 1, 1));
-  EXPECT_EQ(path.camera.fovYDegrees, 35.5);
+  EXPECT_EQ(path.camera.fovYDegrees.valueAt(0), 35.5);
   EXPECT_EQ(path.camera.worldUp, glm::dvec3(0, 1, 0));  // normalized
   ASSERT_TRUE(path.camera.lookAt.has_value());
   EXPECT_EQ(*path.camera.lookAt, glm::dvec3(5, 5, 5));
-  EXPECT_EQ(path.camera.rollDegrees, -12.0);
+  EXPECT_EQ(path.camera.rollDegrees.valueAt(0), -12.0);
   // Where later checks point: curve.points at 8:11, camera.look.at at 15:14.
   EXPECT_EQ(path.source.curve.toString(), "x.yaml:8:11");
   EXPECT_EQ(path.source.lookAt.toString(), "x.yaml:15:14");
@@ -91,10 +91,10 @@ TEST(PathLoader, Defaults) {
   EXPECT_EQ(path.curve.knots(), (std::vector<double>{0, 0, 0, 0, 1, 2, 2, 2, 2}));  // standard
   EXPECT_EQ(path.timing, path::Timing::ArcLength);
   EXPECT_EQ(path.easing, path::Easing::None);
-  EXPECT_EQ(path.camera.fovYDegrees, 50.0);
+  EXPECT_EQ(path.camera.fovYDegrees.valueAt(0), 50.0);
   EXPECT_EQ(path.camera.worldUp, glm::dvec3(0, 0, 1));
   EXPECT_FALSE(path.camera.lookAt.has_value());
-  EXPECT_EQ(path.camera.rollDegrees, 0.0);
+  EXPECT_EQ(path.camera.rollDegrees.valueAt(0), 0.0);
 }
 
 TEST(PathLoader, ExplicitAndUniformKnots) {
@@ -177,7 +177,7 @@ TEST(PathLoaderErrors, WrongTypes) {
   EXPECT_EQ(errorOf(kHead + "description: [1]\n" + kLine),
             "x.yaml:3:14: error: description must be a text value, got a list");
   EXPECT_EQ(errorOf(kHead + kLine + "camera: {look: [1, 2, 3]}\n"),
-            "x.yaml:4:16: error: camera.look must be 'velocity' or {at: [x, y, z]}");
+            "x.yaml:4:16: error: camera.look must be 'velocity', {at: [x, y, z]} or {curve: {...}}");
   EXPECT_EQ(errorOf(kHead + "curve: {type: bspline, points: [[0,0,0], [1,1,1], [2,0,0], "
                             "[3,3,3]], knots: {a: 1}}\n"),
             "x.yaml:3:77: error: curve.knots must be 'standard', 'uniform' or a list of L+m+1 "
@@ -254,7 +254,7 @@ TEST(PathLoaderErrors, UnknownKeysWithSuggestions) {
   EXPECT_EQ(errorOf(kHead + kLine + "Fps: 3\n"),
             "x.yaml:4:1: error: unknown key 'Fps' in the path; did you mean 'fps'?");
   EXPECT_EQ(errorOf(kHead + kLine + "camera: {look: {at: [1, 2, 3], from: [0, 0, 0]}}\n"),
-            "x.yaml:4:32: error: unknown key 'from' in camera.look; allowed keys are 'at'");
+            "x.yaml:4:32: error: unknown key 'from' in camera.look; allowed keys are 'at' or 'curve'");
 }
 
 TEST(PathLoaderErrors, UnknownKeyWithoutAClosePeerListsTheAllowedOnes) {
@@ -287,10 +287,10 @@ TEST(PathLoaderErrors, DuplicateKey) {
 TEST(PathLoaderErrors, UnknownChoicesWithSuggestions) {
   EXPECT_EQ(errorOf(kHead + "curve: {type: bsplin, points: [[0,0,0], [1,1,1]]}\n"),
             "x.yaml:3:15: error: curve.type 'bsplin' is not known; it must be 'bezier', "
-            "'bspline' or 'nurbs' (did you mean 'bspline'?)");
+            "'bspline', 'nurbs', 'interpolate' or 'orbit' (did you mean 'bspline'?)");
   EXPECT_EQ(errorOf(kHead + "curve: {type: 7, points: [[0,0,0], [1,1,1]]}\n"),
-            "x.yaml:3:15: error: curve.type '7' is not known; it must be 'bezier', 'bspline' or "
-            "'nurbs'");
+            "x.yaml:3:15: error: curve.type '7' is not known; it must be 'bezier', 'bspline', "
+            "'nurbs', 'interpolate' or 'orbit'");
   EXPECT_EQ(errorOf(kHead + "easing: inout\n" + kLine),
             "x.yaml:3:9: error: easing 'inout' is not known; it must be 'none', 'in', 'out' or "
             "'in_out' (did you mean 'in_out'?)");
@@ -650,7 +650,7 @@ TEST(PathLoader, ExampleFlythroughAndBezier) {
   EXPECT_EQ(bezier.curve.type(), path::CurveType::Bezier);
   EXPECT_EQ(bezier.frameCount, 96);
   EXPECT_EQ(bezier.timing, path::Timing::Parameter);
-  EXPECT_EQ(bezier.camera.fovYDegrees, 45.0);
+  EXPECT_EQ(bezier.camera.fovYDegrees.valueAt(0), 45.0);
 }
 
 // --- YamlDocument helpers --------------------------------------------------------------------

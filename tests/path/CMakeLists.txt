@@ -4,6 +4,7 @@ if(FLYPATH_BUILD_TESTS)
       camera_path_test.cpp
       frame_sampler_test.cpp
       path_curve_test.cpp
+      track_test.cpp
       up_vector_test.cpp
       vertical_loop_test.cpp
     LIBS flypath_path)

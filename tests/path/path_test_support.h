@@ -215,7 +215,7 @@ inline PathCurve randomOpenBSpline(std::mt19937& rng) {
 
 inline CameraPath makePath(PathCurve curve, int frameCount, double fps = 24.0,
                            Timing timing = Timing::ArcLength, Easing easing = Easing::None) {
-  CameraPath path{std::move(curve), fps, frameCount, timing, easing, {}, {}};
+  CameraPath path{std::move(curve), fps, frameCount, timing, easing, {}, {}, {}};
   path.source.file = SourceLoc{"x.yaml", 0, 0};
   path.source.curve = SourceLoc{"x.yaml", 7, 11};
   path.source.lookAt = SourceLoc{"x.yaml", 12, 13};

@@ -27,7 +27,7 @@ struct BenchmarkPath {
                                                                        {-4, 8, 3.5},
                                                                        {-9, 6, 3}}}),
                         .camera = {},
-                        .source = {}};
+                        .source = {}, .travel = {}};
   path::SampledPath sampled;
   BenchmarkPath() {
     path.frameCount = 145;

@@ -24,7 +24,7 @@ namespace flypath::plot::testing {
 // A camera path along `curve` with `frames` frames at 24 fps.
 inline path::CameraPath makePath(path::PathCurve curve, int frames = 49,
                                  path::Easing easing = path::Easing::None) {
-  path::CameraPath p{.curve = std::move(curve), .camera = {}, .source = {}};
+  path::CameraPath p{.curve = std::move(curve), .camera = {}, .source = {}, .travel = {}};
   p.frameCount = frames;
   p.fps = 24.0;
   p.easing = easing;

@@ -32,6 +32,7 @@ std::vector<path::CameraFrame> straightPath(const glm::dvec3& a, const glm::dvec
                               path::Timing::ArcLength,
                               path::Easing::None,
                               {},
+                              {},
                               {}};
   cameraPath.camera.fovYDegrees = kFovY;
   cameraPath.camera.worldUp = glm::dvec3(0.0, 0.0, 1.0);
