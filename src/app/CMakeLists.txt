@@ -2,6 +2,7 @@
 add_library(flypath_app
   command_support.cpp
   diagnostics_output.cpp
+  explicit_path.cpp
   path_commands.cpp
   plot_command.cpp
   preview_command.cpp

@@ -8,6 +8,7 @@
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "app/diagnostics_output.h"
+#include "app/explicit_path.h"
 #include "app/sample_table.h"
 #include "core/atomic_file.h"
 #include "parse/path_loader.h"
@@ -21,6 +22,7 @@ struct SampleOptions {
   std::string format;
   std::string output;
   bool quiet = false;
+  bool curve = false;
 };
 
 void runSample(const SampleOptions& options) {
@@ -34,7 +36,9 @@ void runSample(const SampleOptions& options) {
   if (format.empty())
     format = std::filesystem::path(options.output).extension() == ".json" ? "json" : "csv";
   auto write = [&](std::ostream& out) {
-    if (format == "json")
+    if (options.curve)
+      out << explicitPathYaml(path, options.pathFile);
+    else if (format == "json")
       writeSampleJson(out, sampled, path, options.pathFile);
     else
       writeSampleCsv(out, sampled);
@@ -67,6 +71,10 @@ void registerSampleCommand(CLI::App& app) {
       ->check(CLI::IsMember({"csv", "json"}));
   command->add_option("-o,--output", options->output,
                       "Output file (written whole or not at all); default: standard output");
+  command->add_flag("--curve", options->curve,
+                    "Print the path as path YAML with its curve explicit (bspline/nurbs: order, "
+                    "knots, points, weights; waypoint_params and times for timed curves) "
+                    "instead of the frames");
   command->add_flag("-q,--quiet", options->quiet, "No warnings or progress on stderr");
   command->callback([options] { runSample(*options); });
 }

@@ -28,9 +28,9 @@ constexpr std::string_view kNestedKeys[] = {
 
 // Every key any curve type takes; each type's entry below says which are its own.
 constexpr std::string_view kAllCurveKeys[] = {
-    "type",     "order", "knots",  "points", "weights", "closed", "parameterization",
-    "tangents", "times", "center", "radius", "axis",    "turns",  "start_angle",
-    "climb"};
+    "type",     "order",          "knots",  "points", "weights", "closed", "parameterization",
+    "tangents", "times",          "center", "radius", "axis",    "turns",  "start_angle",
+    "climb",    "waypoint_params"};
 
 // A curve as read, before timing: the curve, whether it loops, the points it passes through,
 // and the times at them when given.
@@ -195,17 +195,20 @@ std::optional<std::vector<double>> readWeights(const CurveInput& in, int pointCo
   return weights;
 }
 
-// bspline and nurbs: control points, order, knots, weights; `closed` wraps the first m-1
-// points (and weights) after the last and takes uniform knots: a periodic curve.
+// bspline and nurbs: control points, order, knots, weights. `closed` wraps the first m-1
+// points (and weights) after the last and takes uniform knots: a periodic curve; with an
+// explicit knot list instead, the curve as given must end where it starts (the form `sample
+// --curve` writes loops in). `waypoint_params` names parameters the camera passes at `times`.
 std::optional<ParsedCurve> parseBSplineLike(const CurveInput& in) {
   const bool rational = in.type == "nurbs";
   std::optional<std::vector<glm::dvec3>> points = readPoints(in);
   const std::optional<bool> closed = readClosed(in);
+  const bool explicitKnots = in.has("knots") && in.get("knots").IsSequence();
   const int pointCount = points ? static_cast<int>(points->size()) : -1;
   const std::optional<int> order = readOrder(in, pointCount);
   std::optional<std::vector<double>> weights;
   if (rational) weights = readWeights(in, pointCount);
-  if (closed && *closed && order && points) {
+  if (closed && *closed && order && points && !explicitKnots) {
     if (pointCount < 3) {
       in.doc.error(in.get("points"), "a closed curve needs at least 3 control points, got " +
                                          std::to_string(pointCount));
@@ -218,12 +221,64 @@ std::optional<ParsedCurve> parseBSplineLike(const CurveInput& in) {
   }
   const int wrappedCount = points ? static_cast<int>(points->size()) : -1;
   const std::optional<spline::KnotVector> knots =
-      readKnots(in, order, wrappedCount, closed.value_or(false));
+      readKnots(in, order, wrappedCount, closed.value_or(false) && !explicitKnots);
+  std::optional<std::vector<double>> params;
+  if (in.has("waypoint_params"))
+    params = readNumberList(in.doc, in.get("waypoint_params"), in.key("waypoint_params"));
+  std::optional<std::vector<double>> times;
+  if (in.has("times")) times = readNumberList(in.doc, in.get("times"), in.key("times"));
   if (!order || !knots || !points || !closed || (rational && !weights)) return std::nullopt;
   ParsedCurve parsed(rational
                          ? path::PathCurve(spline::NurbsCurve{*order, *knots, *points, *weights})
                          : path::PathCurve(spline::BSplineCurve{*order, *knots, *points}));
   parsed.closed = *closed;
+  const spline::ParamRange domain = parsed.curve.domain();
+  if (*closed && explicitKnots) {
+    const glm::dvec3 start = parsed.curve.evaluate(domain.begin, 0).position;
+    const glm::dvec3 end = parsed.curve.evaluate(domain.end, 0).position;
+    double extent = 0.0;
+    for (const glm::dvec3& p : *points) extent = std::max(extent, glm::length(p - points->front()));
+    if (!(glm::length(end - start) <= 1e-9 * std::max(extent, 1.0))) {
+      in.doc.error(in.get("closed"), in.key("closed") +
+                                         " with explicit knots: the curve must end where it "
+                                         "starts, but it starts at [" +
+                                         numberText(start.x) + ", " + numberText(start.y) + ", " +
+                                         numberText(start.z) + "] and ends at [" +
+                                         numberText(end.x) + ", " + numberText(end.y) + ", " +
+                                         numberText(end.z) + "]");
+      return std::nullopt;
+    }
+  }
+  if (params) {
+    const YAML::Node node = in.get("waypoint_params");
+    for (size_t k = 0; k < params->size(); ++k) {
+      const double t = (*params)[k];
+      const bool first = k == 0, last = k + 1 == params->size();
+      if ((first && t != domain.begin) || (!first && !(t > (*params)[k - 1])) ||
+          (last && !*closed && t != domain.end) || t > domain.end ||
+          (last && *closed && !(t < domain.end))) {
+        in.doc.error(node[k], in.key("waypoint_params") + "[" + std::to_string(k) + "] is " +
+                                  numberText(t) +
+                                  "; waypoint parameters increase from the start of the "
+                                  "domain, " +
+                                  numberText(domain.begin) +
+                                  (*closed ? ", and stay before its end, " : ", to its end, ") +
+                                  numberText(domain.end));
+        return std::nullopt;
+      }
+      parsed.waypoints.push_back({parsed.curve.evaluate(t, 0).position, t, std::nullopt});
+    }
+  }
+  if (times) {
+    if (!params) {
+      in.doc.error(in.get("times"), in.key("times") + " needs " + in.key("waypoint_params") +
+                                        " on a '" + in.type +
+                                        "' curve: the parameters the times belong to");
+      return std::nullopt;
+    }
+    parsed.times = times;
+    parsed.timesNode = in.get("times");
+  }
   return parsed;
 }
 
@@ -383,8 +438,12 @@ struct CurveTypeEntry {
 
 const CurveTypeEntry kCurveTypes[] = {
     {"bezier", {"type", "order", "points"}, parseBezier},
-    {"bspline", {"type", "order", "knots", "points", "closed"}, parseBSplineLike},
-    {"nurbs", {"type", "order", "knots", "points", "weights", "closed"}, parseBSplineLike},
+    {"bspline",
+     {"type", "order", "knots", "points", "closed", "waypoint_params", "times"},
+     parseBSplineLike},
+    {"nurbs",
+     {"type", "order", "knots", "points", "weights", "closed", "waypoint_params", "times"},
+     parseBSplineLike},
     {"interpolate",
      {"type", "order", "points", "parameterization", "closed", "tangents", "times"},
      parseInterpolate},

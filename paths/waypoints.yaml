@@ -1,0 +1,33 @@
+# A timed waypoint flight over the demo scene (scenes/demo.yaml), planned the way a shot is:
+# the camera passes through each waypoint at its time (a cubic through the points, the speed
+# following the times), watches a target that moves from the vase to the ring to the ball, and
+# zooms in on the ring before flying through it.
+description: Timed waypoint flight over the demo scene
+fps: 24
+curve:
+  type: interpolate
+  parameterization: centripetal
+  points:
+    - [-13, -12, 4.5]   # high in the south-west, the vase ahead
+    - [-4, -10, 2.6]    # past the vase
+    - [6.5, -7, 2.8]    # swinging round to line up with the ring
+    - [8.9, -2.5, 2.8]  # the ring ahead
+    - [8.9, 2.0, 2.8]   # through the ring, heading +y
+    - [5.5, 7.5, 3.2]   # out the other side
+    - [-1, 9, 2.8]      # toward the ball
+    - [-7, 4, 3.6]      # the ball passing on the left
+  times: [0, 1.8, 3.4, 4.6, 5.4, 6.6, 8.0, 9.5]
+camera:
+  up: [0, 0, 1]
+  fov: [{time: 0, value: 55}, {time: 3.0, value: 32, ease: in_out},
+        {time: 4.4, value: 32}, {time: 5.2, value: 60, ease: in_out},
+        {time: 9.5, value: 45}]
+  look:
+    curve:
+      type: interpolate
+      points:
+        - [2.5, -5.2, 0.6]   # the vase
+        - [8.9, 0.2, 2.8]    # the ring
+        - [8.9, 12, 2.5]     # beyond the ring, as the camera goes through
+        - [-1, 3.5, 1.6]     # the ball
+      times: [0, 3.2, 5.4, 8.2]
