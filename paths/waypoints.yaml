@@ -1,7 +1,8 @@
 # A timed waypoint flight over the demo scene (scenes/demo.yaml), planned the way a shot is:
 # the camera passes through each waypoint at its time (a cubic through the points, the speed
-# following the times), watches a target that moves from the vase to the ring to the ball, and
-# zooms in on the ring before flying through it.
+# following the times) and watches a target that moves from the vase to the ring; it zooms in
+# on the ring, flies through it while the target swings over to the ball, and ends circling
+# the ball.
 description: Timed waypoint flight over the demo scene
 fps: 24
 curve:
@@ -20,7 +21,7 @@ curve:
 camera:
   up: [0, 0, 1]
   fov: [{time: 0, value: 55}, {time: 3.0, value: 32, ease: in_out},
-        {time: 4.4, value: 32}, {time: 5.2, value: 60, ease: in_out},
+        {time: 4.0, value: 32}, {time: 5.0, value: 60, ease: in_out},
         {time: 9.5, value: 45}]
   look:
     curve:
@@ -28,6 +29,5 @@ camera:
       points:
         - [2.5, -5.2, 0.6]   # the vase
         - [8.9, 0.2, 2.8]    # the ring
-        - [8.9, 12, 2.5]     # beyond the ring, as the camera goes through
-        - [-1, 3.5, 1.6]     # the ball
-      times: [0, 3.2, 5.4, 8.2]
+        - [-1, 3.5, 1.6]     # the ball, as the camera goes through the ring
+      times: [0, 4.0, 6.0]

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds flypath, and runs the main job: renders a short flythrough
-# of the bundled scene along the bundled path (every second frame at 640x360, about half a
-# minute on 2 cores), after validating the path and writing its per-frame cameras; then
+# of the bundled scene along the bundled timed waypoint path (every third frame at 640x360,
+# about half a minute on 2 cores), after validating the path and writing its per-frame cameras; then
 # writes the path's plot and a contact sheet beside the frames, and an MP4 where ffmpeg is
 # installed.
 set -euo pipefail
@@ -11,26 +11,26 @@ out=${FLYPATH_DEMO_OUT:-$root/out/demo}
 "$root/tools/setup.sh" "$build_dir"
 
 flypath="$build_dir/src/app/flypath"
-path="$root/paths/flythrough.yaml"
+path="$root/paths/waypoints.yaml"
 scene="$root/scenes/demo.yaml"
 "$flypath" check "$path"
 "$flypath" sample "$path" -o "$out/flythrough.csv"
-"$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-144x2 --spp 8 \
+"$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-228x3 --spp 8 \
   --overwrite
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-plot.png"
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-view.html"
 "$flypath" preview "$scene" "$path" -o "$out/flythrough-sheet.png"
 echo
 echo "demo: written to $out:"
-echo "  frames/frame_0000.png ... frame_0144.png  every second frame of the flythrough"
-echo "  flythrough.csv  per-frame cameras (frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed)"
+echo "  frames/frame_0000.png ... frame_0228.png  every third frame of the flythrough (paths/waypoints.yaml)"
+echo "  flythrough.csv  per-frame cameras (frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed,fov)"
 echo "  flythrough-plot.png   the path: views, speed, gaze, frustums, scene, speed and curvature charts"
 echo "  flythrough-sheet.png  contact sheet: 12 evenly spaced frames, fast preview renders"
 echo "  flythrough-view.html  the path in 3D in a browser (open it; #frame=40&view=camera looks through the camera)"
 if command -v ffmpeg >/dev/null 2>&1; then
-  ffmpeg -loglevel error -y -framerate 12 -pattern_type glob -i "$out/frames/frame_*.png" \
+  ffmpeg -loglevel error -y -framerate 8 -pattern_type glob -i "$out/frames/frame_*.png" \
     -pix_fmt yuv420p "$out/flythrough.mp4"
-  echo "  flythrough.mp4  the frames as a video (12 fps: every second frame of 24 fps)"
+  echo "  flythrough.mp4  the frames as a video (8 fps: every third frame of 24 fps)"
 else
   echo "  (no flythrough.mp4: ffmpeg is not installed; apt-get install ffmpeg to get one)"
 fi
