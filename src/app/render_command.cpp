@@ -211,6 +211,14 @@ void runRender(const RenderCommandOptions& options) {
                  renderSeconds > 0 ? rays / renderSeconds * 1e-6 : 0.0,
                  formatDuration(totalSeconds).c_str(),
                  std::filesystem::path(options.output).parent_path().string().c_str());
+  const render::RenderStats stats = renderer.stats();
+  if (!options.quiet && stats.textures > 0 && stats.textureTileRequests > 0)
+    std::fprintf(
+        stderr, "textures: %d files, tile cache hit rate %.2f%% of %llu requests, %.1f MB\n",
+        stats.textures,
+        100.0 * (1.0 - double(stats.textureTilesCreated) / double(stats.textureTileRequests)),
+        static_cast<unsigned long long>(stats.textureTileRequests),
+        double(stats.textureCacheBytes) / (1024.0 * 1024.0));
 }
 
 }  // namespace

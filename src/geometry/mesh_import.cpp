@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
+#include <assimp/material.h>
 #include <assimp/mesh.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -33,7 +37,7 @@ std::string joined(const std::vector<std::string>& items) {
 
 // The mesh's triangles appended to `out` (Assimp meshes after aiProcess_Triangulate and
 // aiProcess_SortByPType hold only triangles; anything else is skipped).
-void appendAssimpMesh(const aiMesh& source, TriangleMesh& out) {
+void appendAssimpMesh(const aiMesh& source, TriangleMesh& out, bool yUpToZUp = false) {
   if (!(source.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) return;
   TriangleMesh part;
   part.positions.reserve(source.mNumVertices);
@@ -57,6 +61,11 @@ void appendAssimpMesh(const aiMesh& source, TriangleMesh& out) {
     part.triangles.push_back(glm::uvec3(face.mIndices[0], face.mIndices[1], face.mIndices[2]));
   }
   if (part.normals.empty()) computeVertexNormals(part);
+  if (yUpToZUp) {
+    // Blender's glTF importer: (x, y, z) -> (x, -z, y), a rotation (determinant +1).
+    for (glm::dvec3& p : part.positions) p = glm::dvec3(p.x, -p.z, p.y);
+    for (glm::dvec3& n : part.normals) n = glm::dvec3(n.x, -n.z, n.y);
+  }
   appendMesh(out, part);
 }
 
@@ -76,8 +85,174 @@ std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile,
   return sceneFile.parent_path() / meshPath;
 }
 
+namespace {
+// Checks the file and parses it with Assimp; the scene lives as long as `importer`.
+const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
+                         const SourceLoc& loc);
+}  // namespace
+
 ImportedMesh importMesh(const std::filesystem::path& file, const SourceLoc& where) {
   const SourceLoc loc = where.file.empty() ? SourceLoc{file.string(), 0, 0} : where;
+  std::string quoted = "'";
+  quoted.append(file.string()).append("'");
+  Assimp::Importer importer;
+  const aiScene* scene = readScene(importer, file, loc);
+  ImportedMesh result;
+  result.mesh.name = file.stem().string();
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    if (scene->mMeshes[m] != nullptr) appendAssimpMesh(*scene->mMeshes[m], result.mesh);
+  result.mesh.name = file.stem().string();
+  if (result.mesh.triangles.empty())
+    throw Error(loc, "the mesh file " + quoted +
+                         " holds no triangles (only points or lines, or nothing); a mesh "
+                         "needs faces");
+  const std::size_t before = result.mesh.triangles.size();
+  result.repair = removeDegenerateTriangles(result.mesh);
+  if (result.mesh.triangles.empty())
+    throw Error(loc, "the mesh file " + quoted + " holds no valid triangle: all " +
+                         std::to_string(before) + " are degenerate or have non-finite vertices");
+  return result;
+}
+
+namespace {
+
+double clampUnit(double v) {
+  return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+}
+
+// A texture an embedded image of the file refers to ("*0"), written once to the temporary
+// folder under a name made from its bytes.
+std::string embeddedTexturePath(const aiTexture& texture) {
+  if (texture.mHeight != 0) return {};  // raw texels: not written by glTF importers
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(texture.pcData);
+  const std::size_t size = texture.mWidth;
+  std::uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 1099511628211ull;
+  std::string hint = texture.achFormatHint;
+  if (hint.empty()) hint = "png";
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "flypath-textures";
+  std::filesystem::create_directories(folder);
+  char name[64];
+  std::snprintf(name, sizeof name, "%016llx.%s", static_cast<unsigned long long>(hash),
+                hint.c_str());
+  const std::filesystem::path path = folder / name;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    const std::filesystem::path temporary = folder / (std::string(name) + ".tmp");
+    std::ofstream(temporary, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes), std::streamsize(size));
+    std::filesystem::rename(temporary, path, ec);
+  }
+  return path.string();
+}
+
+ImportedMaterial importMaterial(const aiScene& scene, const aiMaterial& source,
+                                const std::filesystem::path& file, const SourceLoc& loc) {
+  ImportedMaterial material;
+  aiString name;
+  if (source.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) material.name = name.C_Str();
+  aiColor4D color;
+  if (source.Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS ||
+      source.Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS)
+    material.color = glm::dvec3(clampUnit(color.r), clampUnit(color.g), clampUnit(color.b));
+  ai_real value;
+  const bool gltf = source.Get(AI_MATKEY_METALLIC_FACTOR, value) == AI_SUCCESS;
+  if (gltf) {
+    material.metallic = clampUnit(value);
+    material.roughness = 1.0;
+    if (source.Get(AI_MATKEY_ROUGHNESS_FACTOR, value) == AI_SUCCESS)
+      material.roughness = clampUnit(value);
+  }
+  aiColor3D emissive;
+  if (source.Get(AI_MATKEY_COLOR_EMISSIVE, emissive) == AI_SUCCESS)
+    material.emission = glm::dvec3(std::max(0.0f, emissive.r), std::max(0.0f, emissive.g),
+                                   std::max(0.0f, emissive.b));
+  float strength = 1.0f;
+  if (source.Get(AI_MATKEY_EMISSIVE_INTENSITY, strength) == AI_SUCCESS && strength > 0.0f)
+    material.emission *= double(strength);
+  aiString texture;
+  if (source.GetTexture(aiTextureType_BASE_COLOR, 0, &texture) == AI_SUCCESS ||
+      source.GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS) {
+    const std::string reference = texture.C_Str();
+    if (const aiTexture* embedded = scene.GetEmbeddedTexture(texture.C_Str())) {
+      material.colorTexture = embeddedTexturePath(*embedded);
+    } else {
+      const std::filesystem::path path = resolveMeshPath(file, reference);
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(loc, "the mesh file '" + file.string() + "': material '" + material.name +
+                             "' names the texture '" + reference +
+                             "', which does not exist "
+                             "(looked for " +
+                             path.string() + "; texture paths are relative to the mesh file)");
+      material.colorTexture = path.string();
+    }
+  }
+  return material;
+}
+
+}  // namespace
+
+ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& where,
+                          bool yUpToZUp) {
+  const SourceLoc loc = where.file.empty() ? SourceLoc{file.string(), 0, 0} : where;
+  std::string quoted = "'";
+  quoted.append(file.string()).append("'");
+  Assimp::Importer importer;
+  const aiScene* scene = readScene(importer, file, loc);
+  ImportedModel model;
+  // Assimp's placeholder for files without materials (an OBJ with no MTL) is no material.
+  // Only materials some mesh uses (Assimp adds a default one that may serve none).
+  std::vector<bool> used(scene->mNumMaterials, false);
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    if (scene->mMeshes[m] && scene->mMeshes[m]->mMaterialIndex < scene->mNumMaterials)
+      used[scene->mMeshes[m]->mMaterialIndex] = true;
+  std::vector<int> materialOf(scene->mNumMaterials, -1);
+  for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
+    const aiMaterial* source = scene->mMaterials[m];
+    aiString name;
+    if (source == nullptr || !used[m] || (source->Get(AI_MATKEY_NAME, name) == AI_SUCCESS &&
+                              std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME))
+      continue;
+    materialOf[m] = int(model.materials.size());
+    model.materials.push_back(importMaterial(*scene, *source, file, loc));
+  }
+  std::vector<TriangleMesh> byMaterial(scene->mNumMaterials + 1);
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (mesh == nullptr) continue;
+    const unsigned material =
+        mesh->mMaterialIndex < scene->mNumMaterials ? mesh->mMaterialIndex : scene->mNumMaterials;
+    appendAssimpMesh(*mesh, byMaterial[material], yUpToZUp);
+  }
+  std::size_t before = 0;
+  for (unsigned m = 0; m <= scene->mNumMaterials; ++m) {
+    TriangleMesh& mesh = byMaterial[m];
+    if (mesh.triangles.empty()) continue;
+    before += mesh.triangles.size();
+    const MeshRepair repair = removeDegenerateTriangles(mesh);
+    model.repair.removedTriangles += repair.removedTriangles;
+    model.repair.repairedNormals += repair.repairedNormals;
+    model.repair.repairedUvs += repair.repairedUvs;
+    model.repair.removedVertices += repair.removedVertices;
+    if (mesh.triangles.empty()) continue;
+    mesh.name = file.stem().string();
+    model.parts.push_back(MeshPart{std::move(mesh), m < scene->mNumMaterials ? materialOf[m] : -1});
+  }
+  if (before == 0)
+    throw Error(loc, "the mesh file " + quoted +
+                         " holds no triangles (only points or lines, or nothing); a mesh "
+                         "needs faces");
+  if (model.parts.empty())
+    throw Error(loc, "the mesh file " + quoted + " holds no valid triangle: all " +
+                         std::to_string(before) + " are degenerate or have non-finite vertices");
+  return model;
+}
+
+namespace {
+
+const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
+                         const SourceLoc& loc) {
   std::string quoted = "'";
   quoted.append(file.string()).append("'");
 
@@ -103,7 +278,6 @@ ImportedMesh importMesh(const std::filesystem::path& file, const SourceLoc& wher
   }
 
   // Parse and post-process.
-  Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
@@ -116,21 +290,9 @@ ImportedMesh importMesh(const std::filesystem::path& file, const SourceLoc& wher
     throw Error(loc, "cannot load the mesh file " + quoted + ": " + reason);
   }
 
-  ImportedMesh result;
-  result.mesh.name = file.stem().string();
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-    if (scene->mMeshes[m] != nullptr) appendAssimpMesh(*scene->mMeshes[m], result.mesh);
-  result.mesh.name = file.stem().string();
-  if (result.mesh.triangles.empty())
-    throw Error(loc, "the mesh file " + quoted +
-                         " holds no triangles (only points or lines, or nothing); a mesh "
-                         "needs faces");
-  const std::size_t before = result.mesh.triangles.size();
-  result.repair = removeDegenerateTriangles(result.mesh);
-  if (result.mesh.triangles.empty())
-    throw Error(loc, "the mesh file " + quoted + " holds no valid triangle: all " +
-                         std::to_string(before) + " are degenerate or have non-finite vertices");
-  return result;
+  return scene;
 }
+
+}  // namespace
 
 }  // namespace flypath::geometry

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "core/source_loc.h"
 #include "geometry/triangle_mesh.h"
 
@@ -34,5 +36,38 @@ struct ImportedMesh {
 // extension not in importableExtensions(), cannot be parsed, or holds no valid triangle;
 // flypath::IoError when it exists but cannot be read.
 ImportedMesh importMesh(const std::filesystem::path& file, const SourceLoc& where = {});
+
+// A material as a mesh file gives it: glTF 2.0's metallic-roughness (baseColorFactor and
+// baseColorTexture, metallicFactor, roughnessFactor, emissiveFactor) or OBJ/MTL's Kd and
+// map_Kd (roughness 1, not metallic: MTL's Phong exponents have no faithful GGX reading).
+struct ImportedMaterial {
+  std::string name;
+  glm::dvec3 color{0.8};     // linear base colour, each component in [0, 1]
+  std::string colorTexture;  // the texture multiplying `color`: a file path, or empty
+  double roughness = 1.0;
+  double metallic = 0.0;
+  glm::dvec3 emission{0.0};  // linear radiance
+};
+
+// The triangles of a file that share one material.
+struct MeshPart {
+  TriangleMesh mesh;
+  int material = -1;  // index into ImportedModel::materials; -1: the file names none
+};
+
+struct ImportedModel {
+  std::vector<MeshPart> parts;  // in the file's material order, empty parts left out
+  std::vector<ImportedMaterial> materials;
+  MeshRepair repair;
+};
+
+// Like importMesh, but one mesh per material, with the file's materials. Texture paths are
+// resolved against the file's folder; a texture embedded in the file (glTF's .glb) is
+// written once to a file under the system's temporary folder named by its content. With
+// `yUpToZUp` every position and normal is turned from glTF's y-up axes to z-up as Blender's
+// importer does, (x, y, z) -> (x, -z, y). Throws as importMesh does, and Error at `where`
+// for a texture file that does not exist.
+ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& where = {},
+                          bool yUpToZUp = false);
 
 }  // namespace flypath::geometry

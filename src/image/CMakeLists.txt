@@ -13,6 +13,7 @@ add_library(flypath_image
   image_format.cpp
   image_reader.cpp
   radiance_image.cpp
+  texture_cache.cpp
   image_writer.cpp
   tone_map.cpp)
 target_include_directories(flypath_image PUBLIC ${PROJECT_SOURCE_DIR}/src)

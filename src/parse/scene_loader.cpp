@@ -68,8 +68,30 @@ std::optional<scene::Material> parseMaterial(YamlDocument& doc, const std::strin
     else
       ok = false;
   };
-  if (reader.has("color"))
+  if (reader.has("color") && reader.get("color").IsMap()) {
+    // {texture: wood.png}: a texture in place of a constant colour.
+    const YAML::Node colorNode = reader.get("color");
+    MapReader texture(doc, colorNode, what + ".color", {"texture"});
+    if (const auto fileNode = texture.require("texture")) {
+      if (const auto file = readString(doc, *fileNode, what + ".color.texture")) {
+        material.colorTexture = geometry::resolveMeshPath(doc.fileName(), *file).string();
+        material.color = glm::dvec3(1.0);
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(material.colorTexture, ec)) {
+          doc.error(*fileNode, what + ".color.texture '" + *file + "' does not exist (looked for " +
+                                   material.colorTexture +
+                                   "; texture paths are relative to the scene file)");
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+    } else {
+      ok = false;
+    }
+  } else if (reader.has("color")) {
     take(readColor(doc, reader.get("color"), what + ".color"), material.color);
+  }
   if (material.color.x > 1 || material.color.y > 1 || material.color.z > 1) {
     doc.error(reader.get("color"),
               what + ".color has a component above 1; an albedo is a fraction of light, 0 to 1");

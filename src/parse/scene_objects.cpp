@@ -238,6 +238,10 @@ bool parseMesh(YamlDocument& doc, const MapReader& reader, const std::string& wh
                              "; mesh paths are relative to the scene file)");
     return false;
   }
+  if (reader.has("y_up_to_z_up"))
+    if (!assignIfRead(shape.yUpToZUp,
+                      readBool(doc, reader.get("y_up_to_z_up"), what + ".y_up_to_z_up")))
+      return false;
   object.shape = std::move(shape);
   return true;
 }
@@ -302,7 +306,7 @@ constexpr std::string_view kNurbsTorusKeys[] = {"tessellation", "center", "major
                                                 "minor_radius"};
 constexpr std::string_view kRevolutionKeys[] = {"tessellation", "profile"};
 constexpr std::string_view kTerrainKeys[] = {"tessellation", "heights", "origin", "size"};
-constexpr std::string_view kMeshKeys[] = {"file"};
+constexpr std::string_view kMeshKeys[] = {"file", "y_up_to_z_up"};
 constexpr std::string_view kSphereKeys[] = {"tessellation", "center", "radius"};
 constexpr std::string_view kPlaneKeys[] = {"point", "normal", "size"};
 

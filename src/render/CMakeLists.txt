@@ -18,4 +18,4 @@ add_library(flypath_render
 target_include_directories(flypath_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_render
   PUBLIC flypath_scene flypath_geometry flypath_path flypath_core flypath_glm
-  PRIVATE embree TBB::tbb flypath_warnings)
+  PRIVATE flypath_image embree TBB::tbb flypath_warnings)

@@ -110,6 +110,14 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
     }
   }
 
+  if (mesh.uvs.size() == vertexCount) {
+    buffers.uvs.resize(2 * vertexCount);
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+      buffers.uvs[2 * v + 0] = float(mesh.uvs[v].x);
+      buffers.uvs[2 * v + 1] = float(mesh.uvs[v].y);
+    }
+  }
+
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                              buffers.positions.data(), 0, 3 * sizeof(float), vertexCount);
@@ -125,6 +133,7 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
   record.positions = buffers.positions.data();
   record.indices = buffers.indices.data();
   record.normals = buffers.normals.empty() ? nullptr : buffers.normals.data();
+  record.uvs = buffers.uvs.empty() ? nullptr : buffers.uvs.data();
   buffers_.push_back(std::move(buffers));  // moving a vector keeps its storage in place
   attach(geometry, record);
   triangles_ += mesh.triangles.size();

@@ -34,6 +34,8 @@ struct GeometryRecord {
   const float* positions = nullptr;
   const std::uint32_t* indices = nullptr;
   const float* normals = nullptr;
+  // Texture coordinates (2 floats per vertex; OpenGL's convention, v up) or null.
+  const float* uvs = nullptr;
   // Sphere.
   glm::vec3 center{0.0f};
   float radius = 0.0f;
@@ -69,6 +71,7 @@ class EmbreeScene {
     std::vector<float> positions;
     std::vector<std::uint32_t> indices;
     std::vector<float> normals;
+    std::vector<float> uvs;
   };
 
   void addMesh(RTCDevice device, const scene::SceneObject& object, int objectIndex);

@@ -72,6 +72,12 @@ struct RenderStats {
   std::size_t embreeBytes = 0;      // memory Embree holds now (its memory monitor)
   std::size_t embreePeakBytes = 0;  // the most it has held
   int threads = 0;
+  // Textures (OpenImageIO's TextureSystem): files open, tile requests and the tiles read or
+  // MIP-mapped to answer them (the misses), the tile cache's memory now.
+  int textures = 0;
+  std::uint64_t textureTileRequests = 0;
+  std::uint64_t textureTilesCreated = 0;
+  std::size_t textureCacheBytes = 0;
 
   // The last frame.
   double frameSeconds = 0.0;

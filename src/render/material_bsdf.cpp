@@ -54,6 +54,12 @@ ShadingMaterial makeShadingMaterial(const scene::Material& material, const std::
   const SpecularAlbedo::Terms average = SpecularAlbedo::instance().average(m.row);
   m.coatAverage = m.coatWeight * (kCoatF0 * average.a + average.b);
   m.metalAverage = average.a + average.b;
+  return withColor(m, m.color);
+}
+
+ShadingMaterial withColor(const ShadingMaterial& material, const glm::vec3& color) {
+  ShadingMaterial m = material;
+  m.color = color;
   // Kulla and Conty's tint: the Fresnel-weighted share of the energy that scatters more than
   // once, with the hemispherical average of Schlick's Fresnel F_avg = f0 + (1 - f0) / 21.
   const glm::vec3 fresnelAverage = m.color + (glm::vec3(1.0f) - m.color) / 21.0f;

@@ -42,7 +42,13 @@ struct ShadingMaterial {
   float coatAverage = 0.0f;             // Ec_avg
   float metalAverage = 0.0f;            // E_avg with F = 1
   glm::vec3 multipleScatterTint{0.0f};  // Kulla-Conty's F_avg^2 E_avg / (1 - F_avg (1 - E_avg))
+  // The texture multiplying `color` (an index into the renderer's image::TextureCache), or -1.
+  int colorTexture = -1;
 };
+
+// `material` with its colour replaced by `color` (each component in [0, 1]) and the terms
+// that depend on it updated: a textured material at one shading point.
+ShadingMaterial withColor(const ShadingMaterial& material, const glm::vec3& color);
 
 // Throws flypath::Error, located at the scene file and naming the material, when a colour or
 // emission component is negative or not finite, a colour component exceeds 1, or roughness

@@ -29,6 +29,7 @@
 #include <embree3/rtcore.h>
 #include <glm/vec3.hpp>
 
+#include "image/texture_cache.h"
 #include "render/embree_scene.h"
 #include "render/environment_light.h"
 #include "render/film.h"
@@ -50,6 +51,8 @@ struct SceneContext {
   const LightSampler* lights = nullptr;
   // When present, the environment replaces the background.
   const EnvironmentLight* environment = nullptr;
+  // The textures materials name (ShadingMaterial::colorTexture), or null when none does.
+  const image::TextureCache* textures = nullptr;
   glm::vec3 background{0.0f};
 };
 
@@ -63,6 +66,9 @@ struct FrameContext {
   int russianRouletteStartBounce = 3;
   bool transparentBackground = false;  // see RenderOptions
   std::uint64_t frameKey = 0;  // SampleStream::frameKey(seed, frame or 0 for a fixed pattern)
+  // The angle one pixel spans at the image centre (radians), 2 tan(fovY / 2) / height: the
+  // spread of the ray cone that sets texture footprints.
+  float pixelSpread = 0.0f;
 };
 
 // What rendering tiles cost; summed over the tiles of a frame.
@@ -88,7 +94,8 @@ class PathTracer {
     glm::vec3 direction{0.0f};  // unit
     glm::vec3 throughput{1.0f};
     glm::vec3 radiance{0.0f};
-    float bsdfPdf = 0.0f;  // density of the sample that chose `direction`; 0 for camera rays
+    float bsdfPdf = 0.0f;    // density of the sample that chose `direction`; 0 for camera rays
+    float travelled = 0.0f;  // distance from the camera to `origin` along the path
     // The hit of the last traced ray.
     unsigned geomID = RTC_INVALID_GEOMETRY_ID;
     unsigned primID = 0;
@@ -115,6 +122,10 @@ class PathTracer {
   // weighted against its light sample (bsdfPdf: the density of the BSDF sample; 0 for camera
   // rays), or the constant background.
   glm::vec3 escapedRadiance(const glm::vec3& direction, float bsdfPdf) const;
+  // The colour texture of `material` at the hit of `path` on triangle geometry `g` (whose
+  // unit geometric normal is `ng`), filtered over the footprint of the path's ray cone.
+  glm::vec3 textureColor(const FrameContext& frame, const Path& path, const GeometryRecord& g,
+                         const ShadingMaterial& material, const glm::vec3& ng) const;
 
   const SceneContext& scene_;
   std::vector<Path> paths_;      // one per pixel of the tile, row by row

@@ -1,6 +1,8 @@
 #include "render/renderer.h"
 
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -29,8 +31,13 @@ struct Renderer::Impl {
         settings(resolveSettings(scene.render, options)),
         arena(settings.threads) {
     materials.reserve(scene.materials.size());
-    for (const scene::Material& material : scene.materials)
+    for (const scene::Material& material : scene.materials) {
       materials.push_back(makeShadingMaterial(material, scene.file));
+      if (!material.colorTexture.empty())
+        materials.back().colorTexture =
+            textures.open(material.colorTexture, SourceLoc{scene.file, 0, 0},
+                          "material '" + material.name + "': the texture");
+    }
 
     const Clock::time_point start = Clock::now();
     // Inside the arena, so that Embree's TBB-parallel build uses the requested threads.
@@ -45,6 +52,7 @@ struct Renderer::Impl {
     context.materials = &materials;
     context.lights = lights.get();
     context.environment = &environment;
+    context.textures = textures.textureCount() > 0 ? &textures : nullptr;
     context.background = glm::vec3(scene.render.background);
     frames = std::make_unique<FrameRenderer>(context, arena);
 
@@ -57,6 +65,7 @@ struct Renderer::Impl {
   RenderOptions options;
   ResolvedSettings settings;
   tbb::task_arena arena;
+  image::TextureCache textures;
   EmbreeDevice device;
   std::vector<ShadingMaterial> materials;
   std::unique_ptr<EmbreeScene> embreeScene;
@@ -82,6 +91,13 @@ RenderStats Renderer::stats() const {
   RenderStats stats = impl_->stats;
   stats.embreeBytes = impl_->device.bytesInUse();
   stats.embreePeakBytes = impl_->device.peakBytes();
+  stats.textures = impl_->textures.textureCount();
+  if (stats.textures > 0) {
+    const image::TextureCache::Stats textures = impl_->textures.stats();
+    stats.textureTileRequests = textures.lookups;
+    stats.textureTilesCreated = textures.tilesCreated;
+    stats.textureCacheBytes = textures.memoryBytes;
+  }
   return stats;
 }
 
@@ -109,6 +125,8 @@ void Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, 
   frame.maxBounces = s.maxBounces;
   frame.russianRouletteStartBounce = impl.options.russianRouletteStartBounce;
   frame.transparentBackground = impl.options.transparentBackground;
+  frame.pixelSpread =
+      float(2.0 * std::tan(0.5 * fovYDegrees * std::numbers::pi / 180.0) / double(s.height));
   frame.frameKey = SampleStream::frameKey(
       s.seed, s.seedMode == SeedMode::Animated ? std::uint32_t(frameNumber) : 0u);
 

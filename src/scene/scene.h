@@ -35,6 +35,9 @@ struct Material {
   double roughness = 0.5;           // 0 (mirror) ... 1
   double metallic = 0.0;            // 0 (dielectric, diffuse + specular) ... 1 (metal)
   glm::dvec3 emission{0.0};         // linear RGB emitted radiance
+  // A texture that multiplies `color` (image/texture_cache.h: sRGB for 8- and 16-bit files,
+  // linear for float ones), looked up at the mesh's texture coordinates; a path, or empty.
+  std::string colorTexture;
 };
 
 enum class LightType { Sun, Point };

@@ -15,6 +15,56 @@ namespace flypath::scene {
 
 namespace {
 
+// The world-space mesh of one part of an object, checked, or throws Error at its entry.
+void finishMesh(SceneObject& object, const ObjectDescription& description) {
+  object.mesh.name = object.name;
+  geometry::transformMesh(object.mesh, description.transform.worldFromObject());
+  // Nothing non-finite or degenerate reaches a renderer (Embree would drop it silently).
+  geometry::removeDegenerateTriangles(object.mesh);
+  if (auto problem = geometry::meshProblem(object.mesh))
+    throw Error(description.source, object.name + ": " + *problem);
+  if (object.mesh.triangleCount() == 0)
+    throw Error(description.source, object.name + " has no triangles to render");
+}
+
+// A mesh object that names no material takes the file's (OBJ/MTL, glTF): one scene object
+// per material of the file, each with a scene material made from the file's, appended to
+// `materials`. Parts with no material in the file get the default material.
+std::vector<SceneObject> buildMaterialMeshes(const ObjectDescription& description,
+                                             const MeshShape& shape,
+                                             std::vector<Material>& materials) {
+  geometry::ImportedModel model =
+      geometry::importModel(shape.file, description.source, shape.yUpToZUp);
+  std::vector<int> sceneMaterial(model.materials.size());
+  for (std::size_t m = 0; m < model.materials.size(); ++m) {
+    const geometry::ImportedMaterial& imported = model.materials[m];
+    Material material;
+    material.name =
+        description.name + "/" + (imported.name.empty() ? std::to_string(m) : imported.name);
+    material.color = imported.color;
+    material.roughness = imported.roughness;
+    material.metallic = imported.metallic;
+    material.emission = imported.emission;
+    material.colorTexture = imported.colorTexture;
+    sceneMaterial[m] = int(materials.size());
+    materials.push_back(material);
+  }
+  std::vector<SceneObject> objects;
+  for (geometry::MeshPart& part : model.parts) {
+    SceneObject object;
+    object.name = description.name;
+    if (model.parts.size() > 1 && part.material >= 0)
+      object.name += " (" + model.materials[std::size_t(part.material)].name + ")";
+    object.kind = description.kind;
+    object.material = part.material >= 0 ? sceneMaterial[std::size_t(part.material)] : 0;
+    object.source = description.source;
+    object.mesh = std::move(part.mesh);
+    finishMesh(object, description);
+    objects.push_back(std::move(object));
+  }
+  return objects;
+}
+
 // Builds one object's world-space mesh (and exact sphere), or throws Error at its entry.
 SceneObject buildObject(const ObjectDescription& description) {
   SceneObject object;
@@ -34,7 +84,10 @@ SceneObject buildObject(const ObjectDescription& description) {
     object.mesh = std::move(tessellation.mesh);
     object.maxDeviation = tessellation.maxDeviation * stretch;
   } else if (const auto* mesh = std::get_if<MeshShape>(&description.shape)) {
-    object.mesh = geometry::importMesh(mesh->file, description.source).mesh;
+    // One mesh in the object's own material (the file's materials are not used).
+    for (const geometry::MeshPart& part :
+         geometry::importModel(mesh->file, description.source, mesh->yUpToZUp).parts)
+      geometry::appendMesh(object.mesh, part.mesh);
   } else if (const auto* sphere = std::get_if<SphereShape>(&description.shape)) {
     // The exact sphere for the renderer; its tessellation for everything else. A transform
     // that does not scale uniformly would make it an ellipsoid: keep the mesh only then.
@@ -57,14 +110,7 @@ SceneObject buildObject(const ObjectDescription& description) {
                                       description.source)
                       .mesh;
   }
-  object.mesh.name = object.name;
-  geometry::transformMesh(object.mesh, worldFromObject);
-  // Nothing non-finite or degenerate reaches a renderer (Embree would drop it silently).
-  geometry::removeDegenerateTriangles(object.mesh);
-  if (auto problem = geometry::meshProblem(object.mesh))
-    throw Error(description.source, object.name + ": " + *problem);
-  if (object.mesh.triangleCount() == 0)
-    throw Error(description.source, object.name + " has no triangles to render");
+  finishMesh(object, description);
   return object;
 }
 
@@ -106,7 +152,13 @@ Scene buildScene(const SceneDescription& description, const BuildProgress& progr
   for (size_t i = 0; i < description.objects.size(); ++i) {
     const ObjectDescription& object = description.objects[i];
     try {
-      scene.objects.push_back(buildObject(object));
+      const auto* mesh = std::get_if<MeshShape>(&object.shape);
+      if (mesh && object.material == 0) {
+        for (SceneObject& part : buildMaterialMeshes(object, *mesh, scene.materials))
+          scene.objects.push_back(std::move(part));
+      } else {
+        scene.objects.push_back(buildObject(object));
+      }
     } catch (const IoError&) {
       throw;
     } catch (const Error& e) {

@@ -35,6 +35,9 @@ struct NurbsShape {
 
 struct MeshShape {
   std::string file;  // resolved against the scene file's folder
+  // glTF is y-up: turn (x, y, z) -> (x, -z, y) before the object's transform (Blender's
+  // importer rotation).
+  bool yUpToZUp = false;
 };
 
 struct SphereShape {

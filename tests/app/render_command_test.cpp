@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
+#include "support/gltf_quad.h"
 
 namespace {
 
@@ -255,4 +256,127 @@ TEST_F(RenderCommand, EnvironmentMapWithANanTexelExitsWith2AndWritesNothing) {
             std::string::npos)
       << r.err;
   EXPECT_TRUE(contents(work_).empty());
+}
+
+// --- Textured glTF scenes ---------------------------------------------------------------
+
+// A 64 x 64 sRGB PNG in four quadrants: red top-left, green top-right, blue bottom-left,
+// 8-bit grey `grey` bottom-right.
+void writeQuadrants(const fs::path& file, unsigned char grey) {
+  std::vector<unsigned char> rgb;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const bool right = x >= 32, bottom = y >= 32;
+      unsigned char c[3] = {0, 0, 0};
+      if (!right && !bottom) c[0] = 255;
+      if (right && !bottom) c[1] = 255;
+      if (!right && bottom) c[2] = 255;
+      if (right && bottom) c[0] = c[1] = c[2] = grey;
+      rgb.insert(rgb.end(), c, c + 3);
+    }
+  auto out = OIIO::ImageOutput::create(file.string());
+  ASSERT_TRUE(out);
+  ASSERT_TRUE(out->open(file.string(), OIIO::ImageSpec(64, 64, 3, OIIO::TypeDesc::UINT8)));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, rgb.data()));
+  ASSERT_TRUE(out->close());
+}
+
+std::vector<float> readExr(const fs::path& file, int& width, int& channels) {
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) return {};
+  width = in->spec().width;
+  channels = in->spec().nchannels;
+  std::vector<float> pixels(size_t(width) * in->spec().height * channels);
+  in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data());
+  return pixels;
+}
+
+// The glTF quad, turned z-up (y_up_to_z_up), faces the camera on -y: the picture appears
+// upright, each quadrant where the pinhole puts it, in the texture's colours decoded from
+// sRGB (albedo x the uniform sky's radiance 1, with max_bounces 0: exactly the albedo on
+// average).
+TEST_F(RenderCommand, TexturedGltfQuadShowsItsTextureWhereThePinholePutsIt) {
+  writeQuadrants(root_ / "quadrants.png", 128);
+  const float factor[4] = {1, 1, 1, 1};
+  writeGltfQuad(root_ / "quad.gltf", "quadrants.png", factor);
+  writeFile(root_ / "scene.yaml",
+            "render: {width: 32, height: 32, spp: 64, max_bounces: 0}\n"
+            "environment: {color: [1, 1, 1]}\n"
+            "objects:\n  - {type: mesh, file: quad.gltf, y_up_to_z_up: true}\n");
+  writeFile(root_ / "path.yaml",
+            "fps: 10\nframes: 2\ncurve: {type: bezier, points: [[-0.001, -3, 0], [0.001, -3, "
+            "0]]}\ncamera: {look: {at: [0, 0, 0]}, fov: 50}\n");
+  const RunResult r = render(work_, {"--frames", "0"}, "f_###.exr");
+  ASSERT_EQ(r.status, 0) << describe(r);
+  int width = 0, channels = 0;
+  const std::vector<float> pixels = readExr(work_ / "f_000.exr", width, channels);
+  ASSERT_EQ(width, 32);
+  // The quad spans +-1 at distance 3 with a 50-degree field: pixels 16 +- 16 / (3 tan 25).
+  const double halfQuad = 16.0 / (3.0 * std::tan(25.0 * 3.14159265358979 / 180.0));
+  const auto mean = [&](int quadrantX, int quadrantY, int c) {
+    double sum = 0.0;
+    int n = 0;
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x) {
+        const double fx = (x + 0.5 - 16.0) / halfQuad, fy = (y + 0.5 - 16.0) / halfQuad;
+        // Well inside the quadrant (a texel and a pixel from its edges).
+        const bool inX = quadrantX == 0 ? (fx > -0.85 && fx < -0.15) : (fx > 0.15 && fx < 0.85);
+        const bool inY = quadrantY == 0 ? (fy > -0.85 && fy < -0.15) : (fy > 0.15 && fy < 0.85);
+        if (!inX || !inY) continue;
+        sum += pixels[(size_t(y) * 32 + x) * channels + c];
+        ++n;
+      }
+    return n > 0 ? sum / n : -1.0;
+  };
+  // Red top-left, green top-right, blue bottom-left: the other channels exactly 0.
+  const int expectedChannel[2][2] = {{0, 1}, {2, -1}};
+  for (int qy = 0; qy < 2; ++qy)
+    for (int qx = 0; qx < 2; ++qx) {
+      const int lit = expectedChannel[qy][qx];
+      for (int c = 0; c < 3; ++c) {
+        const double m = mean(qx, qy, c);
+        if (lit < 0) {
+          // sRGB 128 decodes to 0.2158605.
+          EXPECT_NEAR(m, 0.2158605, 0.04 * 0.2158605) << "grey quadrant c=" << c;
+        } else if (c == lit) {
+          EXPECT_NEAR(m, 1.0, 0.1) << "qx=" << qx << " qy=" << qy << " c=" << c;
+        } else {
+          EXPECT_EQ(m, 0.0) << "qx=" << qx << " qy=" << qy << " c=" << c;
+        }
+      }
+    }
+}
+
+TEST_F(RenderCommand, MissingGltfTextureExitsWith2AndWritesNothing) {
+  const float factor[4] = {1, 1, 1, 1};
+  writeGltfQuad(root_ / "quad.gltf", "nowhere.png", factor);
+  writeFile(root_ / "scene.yaml", "objects:\n  - {type: mesh, file: quad.gltf}\n");
+  const RunResult r = render(work_, {});
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("scene.yaml:2:5: error: the mesh file '"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("names the texture 'nowhere.png', which does not exist"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(contents(work_).empty());
+}
+
+// Every feature of issue 11 that has landed at once (an environment map with a bright sun
+// texel, a textured glTF mesh): threads 1 and 2, and two shards, give byte-identical frames.
+TEST_F(RenderCommand, EnvironmentAndTexturesAreByteIdenticalAcrossThreadsAndShards) {
+  writeQuadrants(root_ / "quadrants.png", 200);
+  const float factor[4] = {0.9f, 0.8f, 0.7f, 1.0f};
+  writeGltfQuad(root_ / "quad.gltf", "quadrants.png", factor, 0.0, 0.4);
+  writeSky(root_ / "sky.exr", 32, 16, 0.3f, 500.0f, 9);
+  writeFile(root_ / "scene.yaml",
+            "render: {width: 40, height: 24, spp: 4, max_bounces: 3}\n"
+            "environment: {file: sky.exr, rotation: 30}\n"
+            "objects:\n  - {type: mesh, file: quad.gltf, y_up_to_z_up: true}\n"
+            "  - {type: sphere, center: [0.5, -0.6, 0], radius: 0.3}\n");
+  ASSERT_EQ(render(work_ / "one", {"--threads", "1"}, "f_###.exr").status, 0);
+  ASSERT_EQ(render(work_ / "two", {"--threads", "2"}, "f_###.exr").status, 0);
+  ASSERT_EQ(render(work_ / "shards", {"--shard", "1/2"}, "f_###.exr").status, 0);
+  ASSERT_EQ(render(work_ / "shards", {"--shard", "2/2"}, "f_###.exr").status, 0);
+  const auto one = contents(work_ / "one");
+  EXPECT_EQ(one.size(), 6u);
+  EXPECT_EQ(one, contents(work_ / "two"));
+  EXPECT_EQ(one, contents(work_ / "shards"));
 }

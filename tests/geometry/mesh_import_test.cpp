@@ -1,5 +1,6 @@
 #include "geometry/mesh_import.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "support/gltf_quad.h"
 
 namespace flypath::geometry {
 namespace {
@@ -195,6 +197,119 @@ TEST(MeshImport, GltfLoadsWhereAssimpReadsIt) {
   for (const glm::dvec3& p : m.mesh.positions) corners.insert({p.x, p.y});
   EXPECT_EQ(corners, (std::set<std::pair<double, double>>{{0, 0}, {1, 0}, {0, 1}}));
   EXPECT_NEAR(std::abs(m.mesh.normals[0].z), 1.0, 1e-6);
+}
+
+// --- Materials and textures of mesh files ---------------------------------------------------
+
+bool readsGltf() {
+  const std::vector<std::string> extensions = importableExtensions();
+  return std::find(extensions.begin(), extensions.end(), ".gltf") != extensions.end();
+}
+
+TEST(ModelImport, GltfQuadBringsItsMetallicRoughnessMaterialAndTexture) {
+  if (!readsGltf()) GTEST_SKIP() << "this Assimp reads no glTF";
+  const fs::path folder = fs::temp_directory_path() / "flypath_model_import_gltf";
+  fs::create_directories(folder / "textures");
+  std::ofstream(folder / "textures" / "checker.png") << "not read by the importer";
+  const float factor[4] = {0.5f, 0.25f, 1.0f, 1.0f};
+  testing::writeGltfQuad(folder / "quad.gltf", "textures/checker.png", factor, 0.3, 0.7);
+  const ImportedModel model = importModel(folder / "quad.gltf");
+  ASSERT_EQ(model.materials.size(), 1u);
+  const ImportedMaterial& m = model.materials[0];
+  EXPECT_EQ(m.name, "quad");
+  EXPECT_NEAR(m.color.x, 0.5, 1e-6);
+  EXPECT_NEAR(m.color.y, 0.25, 1e-6);
+  EXPECT_NEAR(m.color.z, 1.0, 1e-6);
+  EXPECT_NEAR(m.metallic, 0.3, 1e-6);
+  EXPECT_NEAR(m.roughness, 0.7, 1e-6);
+  EXPECT_EQ(fs::path(m.colorTexture), folder / "textures" / "checker.png");
+  ASSERT_EQ(model.parts.size(), 1u);
+  const TriangleMesh& mesh = model.parts[0].mesh;
+  EXPECT_EQ(model.parts[0].material, 0);
+  ASSERT_EQ(mesh.triangleCount(), 2u);
+  ASSERT_EQ(mesh.uvs.size(), mesh.positions.size());
+  // glTF's uv (0, 0), the image's top-left, is at (-1, 1); Assimp hands texture coordinates
+  // over in OpenGL's convention (v up), so there v = 1.
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::dvec3& p = mesh.positions[i];
+    EXPECT_NEAR(mesh.uvs[i].x, (p.x + 1) / 2, 1e-6) << i;
+    EXPECT_NEAR(mesh.uvs[i].y, (p.y + 1) / 2, 1e-6) << i;
+  }
+
+  // y_up_to_z_up: (x, y, z) -> (x, -z, y), positions and normals.
+  const ImportedModel turned = importModel(folder / "quad.gltf", {}, true);
+  for (std::size_t i = 0; i < turned.parts[0].mesh.positions.size(); ++i) {
+    const glm::dvec3& p = turned.parts[0].mesh.positions[i];
+    EXPECT_NEAR(p.y, 0.0, 1e-12);
+    EXPECT_NEAR(turned.parts[0].mesh.normals[i].y, -1.0, 1e-6);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(ModelImport, MissingTextureAndBrokenGltfAreLocatedErrors) {
+  if (!readsGltf()) GTEST_SKIP() << "this Assimp reads no glTF";
+  const fs::path folder = fs::temp_directory_path() / "flypath_model_import_errors";
+  fs::create_directories(folder);
+  const float factor[4] = {1, 1, 1, 1};
+  testing::writeGltfQuad(folder / "quad.gltf", "missing.png", factor);
+  const SourceLoc where{"s.yaml", 4, 5};
+  try {
+    importModel(folder / "quad.gltf", where);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "s.yaml:4:5: error: the mesh file '" + (folder / "quad.gltf").string() +
+                  "': material 'quad' names the texture 'missing.png', which does not exist "
+                  "(looked for " +
+                  (folder / "missing.png").string() +
+                  "; texture paths are relative to the mesh file)");
+  }
+  std::ofstream(folder / "broken.gltf") << R"({"asset": {"version": "2.0"}, "meshes": [)";
+  try {
+    importModel(folder / "broken.gltf", where);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    const std::string text = e.what();
+    EXPECT_EQ(text.rfind("s.yaml:4:5: error: cannot load the mesh file '" +
+                             (folder / "broken.gltf").string() + "': ",
+                         0),
+              0u)
+        << text;
+  }
+  fs::remove_all(folder);
+}
+
+// Keenan Crane's Spot with an MTL that names its texture: the material carries map_Kd and
+// Kd, and every vertex its texture coordinate.
+TEST(ModelImport, SpotObjWithMtlTexture) {
+  REQUIRE_SHARED_DATA();
+  const fs::path folder = fs::temp_directory_path() / "flypath_model_import_spot";
+  fs::create_directories(folder);
+  fs::copy_file(sharedData() / "meshes" / "spot_texture.png", folder / "spot_texture.png",
+                fs::copy_options::overwrite_existing);
+  std::ofstream(folder / "spot.mtl") << "newmtl spot\nKd 0.9 0.8 0.7\nmap_Kd spot_texture.png\n";
+  {
+    std::ifstream in(sharedData() / "meshes" / "spot_triangulated.obj");
+    std::ofstream out(folder / "spot.obj");
+    out << "mtllib spot.mtl\nusemtl spot\n" << in.rdbuf();
+  }
+  const ImportedModel model = importModel(folder / "spot.obj");
+  ASSERT_EQ(model.materials.size(), 1u);
+  EXPECT_EQ(model.materials[0].name, "spot");
+  EXPECT_NEAR(model.materials[0].color.x, 0.9, 1e-6);
+  EXPECT_NEAR(model.materials[0].color.z, 0.7, 1e-6);
+  EXPECT_EQ(fs::path(model.materials[0].colorTexture), folder / "spot_texture.png");
+  ASSERT_EQ(model.parts.size(), 1u);
+  EXPECT_EQ(model.parts[0].mesh.triangleCount(), 5856u);
+  ASSERT_EQ(model.parts[0].mesh.uvs.size(), model.parts[0].mesh.positions.size());
+  // Spot's atlas: coordinates within the image, but for a few hundredths outside its edges.
+  for (const glm::dvec2& uv : model.parts[0].mesh.uvs) {
+    EXPECT_GE(uv.x, -0.1);
+    EXPECT_LE(uv.x, 1.1);
+    EXPECT_GE(uv.y, -0.1);
+    EXPECT_LE(uv.y, 1.1);
+  }
+  fs::remove_all(folder);
 }
 
 }  // namespace

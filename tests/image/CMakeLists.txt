@@ -7,6 +7,7 @@ if(FLYPATH_BUILD_TESTS)
       image_format_test.cpp
       image_reader_test.cpp
       image_writer_test.cpp
+      texture_cache_test.cpp
       tone_map_test.cpp
     LIBS flypath_image PkgConfig::OpenImageIO flypath_glm)
 endif()
