@@ -12,6 +12,8 @@ endif()
 option(FLYPATH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLYPATH_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(FLYPATH_NATIVE "Tune for the build machine (-march=native)" OFF)
+option(FLYPATH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FLYPATH_FUZZ "Build the libFuzzer targets under tests/fuzz (needs clang)" OFF)
 
 # Every dependency comes from Debian's packages (see README.md, "Dependencies").
 find_package(glm REQUIRED)
@@ -36,6 +38,21 @@ if(FLYPATH_NATIVE)
   target_compile_options(flypath_warnings INTERFACE -march=native)
 endif()
 
+# tools/test.sh --sanitize: ASan + UBSan over every target, in its own build folder. Every
+# undefined behaviour is an error (no recovery), so a test that triggers one fails.
+if(FLYPATH_SANITIZE OR FLYPATH_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# tools/fuzz.sh: every library instrumented for libFuzzer's coverage feedback.
+if(FLYPATH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FLYPATH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_subdirectory(src)
 
 # Tests and benchmarks live side by side under tests/, mirroring src/. Benchmarks are
@@ -49,4 +66,7 @@ if(FLYPATH_BUILD_BENCHMARKS)
 endif()
 if(FLYPATH_BUILD_TESTS OR FLYPATH_BUILD_BENCHMARKS)
   add_subdirectory(tests)
+endif()
+if(FLYPATH_FUZZ OR FLYPATH_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()

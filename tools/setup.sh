@@ -16,6 +16,7 @@ packages=(
   libembree-dev libtbb-dev libopenimageio-dev libassimp-dev libcairo2-dev fonts-dejavu-core
   libjs-three libmeshoptimizer-dev
   libgtest-dev libbenchmark-dev libexpat1-dev
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
