@@ -10,6 +10,7 @@ add_library(flypath_geometry
   mesh_welding.cpp
   mesh_writer.cpp
   nurbs_shapes.cpp
+  ply_header.cpp
   primitives.cpp
   surface_tessellator.cpp
   triangle_mesh.cpp)

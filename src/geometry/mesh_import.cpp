@@ -17,6 +17,7 @@
 #include <assimp/scene.h>
 
 #include "core/error.h"
+#include "geometry/ply_header.h"
 
 namespace flypath::geometry {
 
@@ -275,6 +276,10 @@ const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path
       const int error = errno;
       throw IoError(loc, "cannot read the mesh file " + quoted + ": " + std::strerror(error));
     }
+    // Assimp hangs on some malformed PLY headers (geometry/ply_header.h): check it first.
+    if (extension == ".ply")
+      if (auto problem = plyHeaderProblem(probe))
+        throw Error(loc, "cannot load the mesh file " + quoted + ": " + *problem);
   }
 
   // Parse and post-process.

@@ -4,6 +4,7 @@ if(FLYPATH_BUILD_TESTS)
       mesh_distance_test.cpp
       mesh_import_test.cpp
       mesh_simplify_test.cpp
+      ply_header_test.cpp
       mesh_welding_test.cpp
       mesh_writer_test.cpp
       nurbs_shapes_test.cpp

@@ -1,0 +1,45 @@
+# libFuzzer targets. Two builds use the same sources:
+# - FLYPATH_FUZZ (tools/fuzz.sh, clang, build-fuzz): every library instrumented with
+#   -fsanitize=fuzzer-no-link plus ASan and UBSan (top-level CMakeLists.txt); the targets
+#   link libFuzzer's main.
+# - the ordinary test build: each target linked with replay_main.cpp and registered with
+#   ctest as fuzz_replay_<target>, replaying the committed regression inputs
+#   (regressions/<target>/: every crash, hang or leak the fuzzer found) and the seed corpus.
+set(FLYPATH_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+set(flypath_fuzz_targets path_loader scene_loader mesh_obj mesh_ply sequence)
+set(flypath_fuzz_source_path_loader fuzz_path_loader.cpp)
+set(flypath_fuzz_libs_path_loader flypath_parse flypath_path)
+set(flypath_fuzz_seeds_path_loader ${PROJECT_SOURCE_DIR}/paths)
+set(flypath_fuzz_source_scene_loader fuzz_scene_loader.cpp)
+set(flypath_fuzz_libs_scene_loader flypath_parse)
+set(flypath_fuzz_seeds_scene_loader ${PROJECT_SOURCE_DIR}/scenes)
+set(flypath_fuzz_source_mesh_obj fuzz_mesh_import.cpp)
+set(flypath_fuzz_libs_mesh_obj flypath_geometry)
+set(flypath_fuzz_seeds_mesh_obj ${FLYPATH_SHARED_DATA}/edge_cases/obj ${FLYPATH_SHARED_DATA}/cornell)
+set(flypath_fuzz_source_mesh_ply fuzz_mesh_import.cpp)
+set(flypath_fuzz_libs_mesh_ply flypath_geometry)
+set(flypath_fuzz_seeds_mesh_ply ${FLYPATH_SHARED_DATA}/edge_cases/ply)
+set(flypath_fuzz_source_sequence fuzz_sequence.cpp)
+set(flypath_fuzz_libs_sequence flypath_sequence)
+set(flypath_fuzz_seeds_sequence ${CMAKE_CURRENT_SOURCE_DIR}/seeds/sequence)
+
+if(FLYPATH_FUZZ)
+  set(prefix fuzz_)
+else()
+  set(prefix fuzz_replay_)
+endif()
+foreach(target ${flypath_fuzz_targets})
+  set(exe ${prefix}${target})
+  if(FLYPATH_FUZZ)
+    add_executable(${exe} ${flypath_fuzz_source_${target}})
+    target_compile_options(${exe} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${exe} ${flypath_fuzz_source_${target}} replay_main.cpp)
+    add_test(NAME ${exe}
+      COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target} ${flypath_fuzz_seeds_${target}})
+  endif()
+  target_link_libraries(${exe} PRIVATE ${flypath_fuzz_libs_${target}} flypath_warnings)
+endforeach()
+target_compile_definitions(${prefix}mesh_obj PRIVATE FLYPATH_FUZZ_MESH_EXTENSION=".obj")
+target_compile_definitions(${prefix}mesh_ply PRIVATE FLYPATH_FUZZ_MESH_EXTENSION=".ply")

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan, in build-fuzz) and runs each for SECONDS
+# (default 60), one after another, on one core each.
+#   tools/fuzz.sh [SECONDS] [TARGET...]     targets: path_loader scene_loader mesh_obj mesh_ply sequence
+# The working corpus grows in build-fuzz/corpus/TARGET (seeded from paths/, scenes/,
+# ../shared/data and tests/fuzz/seeds); a crash, hang (> 10 s for one input) or leak is
+# written to build-fuzz/artifacts/TARGET/ and fails the run. Copy it into
+# tests/fuzz/regressions/TARGET/ with the fix: ctest replays those (fuzz_replay_TARGET).
+# Prints executions, coverage and crashes per target. Environment: FLYPATH_FUZZ_DIR,
+# FLYPATH_FUZZ_NO_BUILD=1 (run the targets as built).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=${1:-60}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(path_loader scene_loader mesh_obj mesh_ply sequence)
+build_dir=${FLYPATH_FUZZ_DIR:-$root/build-fuzz}
+shared=$root/../shared/data
+
+command -v clang++-14 >/dev/null || {
+  echo "flypath fuzz: clang++-14 is missing (apt-get install clang-14 libclang-rt-14-dev)" >&2
+  exit 1
+}
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# FLYPATH_FUZZ_NO_BUILD=1 runs the targets as built (a long campaign while sources change).
+if [ -z "${FLYPATH_FUZZ_NO_BUILD:-}" ]; then
+  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DFLYPATH_FUZZ=ON -DFLYPATH_BUILD_TESTS=OFF -DFLYPATH_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+  cmake --build "$build_dir" -j "${FLYPATH_JOBS:-$(nproc)}" --target "${targets[@]/#/fuzz_}"
+fi
+
+seed() {  # seed TARGET: copies the seed files of TARGET into its corpus
+  local corpus=$build_dir/corpus/$1
+  mkdir -p "$corpus"
+  case $1 in
+    path_loader) cp "$root"/paths/*.yaml "$corpus"/ ;;
+    scene_loader) cp "$root"/scenes/*.yaml "$corpus"/ ;;
+    mesh_obj) [ -d "$shared" ] && cp "$shared"/edge_cases/obj/*.obj "$shared"/cornell/*.obj "$corpus"/ ;;
+    mesh_ply) [ -d "$shared" ] && cp "$shared"/edge_cases/ply/*.ply "$corpus"/ ;;
+    sequence) cp "$root"/tests/fuzz/seeds/sequence/* "$corpus"/ ;;
+  esac
+  cp "$root"/tests/fuzz/regressions/"$1"/* "$corpus"/ 2>/dev/null || true
+}
+
+failed=0
+summary=()
+for target in "${targets[@]}"; do
+  seed "$target"
+  artifacts=$build_dir/artifacts/$target
+  mkdir -p "$artifacts"
+  log=$build_dir/fuzz-$target.log
+  dict=()
+  case $target in path_loader | scene_loader) dict=(-dict="$root/tests/fuzz/yaml.dict") ;; esac
+  echo "flypath fuzz: $target for ${seconds} s (log: $log)" >&2
+  status=0
+  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$root/tools/sanitize/lsan.supp \
+    "$build_dir/tests/fuzz/fuzz_$target" "$build_dir/corpus/$target" \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix="$artifacts/" "${dict[@]}" >"$log" 2>&1 || status=$?
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+  cov=$(grep -oE 'cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 || true)
+  corpus=$(find "$build_dir/corpus/$target" -type f | wc -l)
+  found=$(find "$artifacts" -type f | wc -l)
+  summary+=("$(printf '%-13s %10s execs  %-22s corpus %5d  findings %d  exit %d' \
+    "$target" "$execs" "${cov:-cov: ?}" "$corpus" "$found" "$status")")
+  if [ "$status" -ne 0 ] || [ "$found" -ne 0 ]; then
+    failed=1
+    grep -m3 -E 'ERROR|SUMMARY|Test unit written' "$log" >&2 || true
+  fi
+done
+printf '%s\n' "${summary[@]}"
+exit $failed
