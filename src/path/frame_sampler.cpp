@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "path/up_vector.h"
 #include "spline/number_text.h"
+#include "spline/numeric_range.h"
 
 namespace flypath::path {
 
@@ -128,6 +129,12 @@ PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLen
 
 SampledPath samplePath(const CameraPath& path) {
   const PathCurve& curve = path.curve;
+  // Numbers that would overflow or have no digits left are reported at the points, with the
+  // reason, before they can become an inf or NaN (or a "zero length") downstream.
+  if (auto problem = spline::coordinateRangeProblem(curve.controlPoints()))
+    throw Error(path.source.curve, "curve.points: " + *problem);
+  if (auto problem = spline::weightRangeProblem(curve.weights()))
+    throw Error(path.source.curve, "curve.weights: " + *problem);
   const spline::ParamRange domain = curve.domain();
   const spline::ArcLengthTable arcLength = curve.arcLengthTable();
   const double length = arcLength.length();

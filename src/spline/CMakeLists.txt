@@ -11,6 +11,7 @@ add_library(flypath_spline
   knot_insertion.cpp
   knots.cpp
   monotone_cubic.cpp
+  numeric_range.cpp
   nurbs_surface.cpp)
 target_include_directories(flypath_spline PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_spline PUBLIC flypath_glm PRIVATE flypath_warnings)

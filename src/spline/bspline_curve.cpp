@@ -5,6 +5,7 @@
 
 #include "spline/basis.h"
 #include "spline/number_text.h"
+#include "spline/numeric_range.h"
 
 namespace flypath::spline {
 
@@ -18,7 +19,7 @@ std::optional<std::string> pointsProblem(const std::vector<glm::dvec3>& points) 
   for (size_t k = 0; k < points.size(); ++k)
     if (!isFinite(points[k]))
       return "control point " + std::to_string(k) + " is not finite; coordinates must be numbers";
-  return std::nullopt;
+  return coordinateRangeProblem(points);
 }
 
 int spanFor(const KnotVector& knots, int order, double t, int* spanHint) {
@@ -203,7 +204,7 @@ std::optional<std::string> weightsProblem(const std::vector<double>& weights, si
     if (!std::isfinite(weights[k]) || !(weights[k] > 0.0))
       return "weight " + std::to_string(k) + " is " + numberText(weights[k]) +
              "; weights must be finite and greater than 0";
-  return std::nullopt;
+  return weightRangeProblem(weights);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "spline/number_text.h"
+#include "spline/numeric_range.h"
 
 namespace flypath::spline {
 
@@ -66,6 +67,7 @@ std::optional<std::string> knotVectorProblem(std::span<const double> knots, int 
              "); no knot may repeat more than m = " + std::to_string(m) + " times";
     k = next;
   }
+  if (auto problem = knotRangeProblem(knots)) return problem;
   if (!(knots[m - 1] < knots[L + 1]))
     return "the domain [t_" + std::to_string(m - 1) + ", t_" + std::to_string(L + 1) + "] = [" +
            numberText(knots[m - 1]) + ", " + numberText(knots[L + 1]) +

@@ -8,6 +8,7 @@
 
 #include "spline/basis.h"
 #include "spline/number_text.h"
+#include "spline/numeric_range.h"
 
 namespace flypath::spline {
 
@@ -139,8 +140,9 @@ std::optional<std::string> surfaceProblem(const NurbsSurface& surface) {
         return "weight [" + std::to_string(j / surface.countV) + "][" +
                std::to_string(j % surface.countV) + "] is " + numberText(surface.weights[j]) +
                "; weights must be finite and greater than 0";
+    if (auto problem = weightRangeProblem(surface.weights)) return problem;
   }
-  return std::nullopt;
+  return coordinateRangeProblem(surface.points);
 }
 
 glm::dvec3 evaluate(const NurbsSurface& surface, double u, double v) {

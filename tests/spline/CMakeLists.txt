@@ -9,6 +9,7 @@ if(FLYPATH_BUILD_TESTS)
       interpolation_test.cpp
       knots_test.cpp
       monotone_cubic_test.cpp
+      numeric_range_test.cpp
       nurbs_curve_test.cpp
       nurbs_surface_test.cpp
       reference_test.cpp
