@@ -24,11 +24,16 @@ const char* embreeErrorName(RTCError code) {
   return "unknown Embree error";
 }
 
-EmbreeDevice::EmbreeDevice() {
+EmbreeDevice::EmbreeDevice(const std::string& isa) {
   // rtcNewDevice reports its own failure only through rtcGetDeviceError(nullptr).
-  device_ = rtcNewDevice(nullptr);
+  const std::string config = isa.empty() ? std::string() : "isa=" + isa;
+  device_ = rtcNewDevice(config.empty() ? nullptr : config.c_str());
   if (!device_) {
     const RTCError code = rtcGetDeviceError(nullptr);
+    if (!isa.empty())
+      throw Error(SourceLoc{"--isa", 0, 0}, "Embree cannot use the " + isa +
+                                                " kernels on this CPU (" + embreeErrorName(code) +
+                                                "); leave --isa out, or choose one it has");
     throw Error(SourceLoc{"embree", 0, 0},
                 std::string("cannot create an Embree device (") + embreeErrorName(code) +
                     "); Embree 3 needs an x86-64 CPU with SSE2 or later");

@@ -18,7 +18,9 @@ class EmbreeDevice {
   // alone on purpose: with TBB tasking it would install a process-wide tbb::global_control.
   // The renderer limits threads with a tbb::task_arena instead. Throws flypath::Error if
   // Embree cannot create a device (for instance, an unsupported CPU).
-  EmbreeDevice();
+  // `isa` empty: Embree's own choice (the best the CPU has); else "sse4.2", "avx2" or
+  // "avx512" (Embree's device config isa=...; the CPU must have it).
+  explicit EmbreeDevice(const std::string& isa = "");
   ~EmbreeDevice();
   EmbreeDevice(const EmbreeDevice&) = delete;
   EmbreeDevice& operator=(const EmbreeDevice&) = delete;

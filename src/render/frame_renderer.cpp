@@ -28,7 +28,8 @@ class FlushDenormals {
 FrameRenderer::FrameRenderer(const SceneContext& scene, tbb::task_arena& arena)
     : scene_(scene), arena_(arena), workers_([this] { return Worker(scene_); }) {}
 
-TileStats FrameRenderer::render(const FrameContext& frame, Film& film) {
+TileStats FrameRenderer::render(const FrameContext& frame, Film& film,
+                                const std::atomic<bool>* cancel) {
   const int tilesX = (frame.width + kTileSize - 1) / kTileSize;
   const int tilesY = (frame.height + kTileSize - 1) / kTileSize;
   for (Worker& worker : workers_) worker.stats = TileStats{};
@@ -39,6 +40,7 @@ TileStats FrameRenderer::render(const FrameContext& frame, Film& film) {
           const FlushDenormals flush;
           Worker& worker = workers_.local();
           for (int tile = range.begin(); tile < range.end(); ++tile) {
+            if (cancel && cancel->load(std::memory_order_relaxed)) return;
             const int x0 = (tile % tilesX) * kTileSize;
             const int y0 = (tile / tilesX) * kTileSize;
             worker.tracer.renderTile(frame, x0, y0, std::min(x0 + kTileSize, frame.width),

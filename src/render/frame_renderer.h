@@ -4,6 +4,7 @@
 // tbb::parallel_for hands to the threads of a task arena of the requested size; every thread
 // keeps one PathTracer. Tiles write disjoint pixels, so no locks or atomics touch the film.
 
+#include <atomic>
 #include <memory>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -20,7 +21,10 @@ class FrameRenderer {
 
   // Renders every tile of `film` (already sized frame.width x frame.height) and returns what
   // it cost, summed over the tiles.
-  TileStats render(const FrameContext& frame, Film& film);
+  // When `cancel` becomes true, the tiles not yet started are skipped (the film is then
+  // incomplete; the caller abandons it).
+  TileStats render(const FrameContext& frame, Film& film,
+                   const std::atomic<bool>* cancel = nullptr);
 
  private:
   struct Worker {

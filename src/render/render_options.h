@@ -3,8 +3,11 @@
 // What a render may change about a scene's own settings: the command-line overrides, the
 // sampling seed and the thread count. Unset overrides keep the scene's values.
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "scene/scene.h"
 
@@ -38,7 +41,22 @@ struct RenderOptions {
   // Draw light samples from the scene's environment (importance sampling, combined with BSDF
   // sampling by MIS). false: only escaping BSDF rays find it (tests and comparisons).
   bool sampleEnvironment = true;
+  // Embree's kernels: "" picks the best the CPU has; "sse4.2", "avx2" or "avx512" force one
+  // (Embree's device config isa=...), for farms whose machines differ (see README). A CPU
+  // that lacks the forced instruction set is an error when the Renderer is made.
+  std::string isa;
+  // When set, renderFrame checks it between tiles: once true, the frame is abandoned (the
+  // remaining tiles are skipped) and renderFrame throws RenderCancelled. For SIGINT/SIGTERM.
+  const std::atomic<bool>* cancel = nullptr;
 };
+
+// Thrown by Renderer::renderFrame when RenderOptions::cancel became true during the frame.
+struct RenderCancelled : std::runtime_error {
+  RenderCancelled() : std::runtime_error("the frame was abandoned (cancelled)") {}
+};
+
+// The --isa names Embree accepts, in the order they are documented.
+inline constexpr const char* kEmbreeIsaNames[] = {"sse4.2", "avx2", "avx512"};
 
 // The settings a frame is rendered with: the scene's, with the options applied.
 struct ResolvedSettings {

@@ -29,7 +29,8 @@ struct Renderer::Impl {
   Impl(const scene::Scene& scene, const RenderOptions& options)
       : options(options),
         settings(resolveSettings(scene.render, options)),
-        arena(settings.threads) {
+        arena(settings.threads),
+        device(options.isa) {
     materials.reserve(scene.materials.size());
     for (const scene::Material& material : scene.materials) {
       materials.push_back(makeShadingMaterial(material, scene.file));
@@ -131,8 +132,9 @@ void Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, 
       s.seed, s.seedMode == SeedMode::Animated ? std::uint32_t(frameNumber) : 0u);
 
   const Clock::time_point start = Clock::now();
-  const TileStats tiles = impl.frames->render(frame, film);
+  const TileStats tiles = impl.frames->render(frame, film, impl.options.cancel);
   impl.device.throwIfError("rendering a frame");
+  if (impl.options.cancel && impl.options.cancel->load()) throw RenderCancelled();
 
   RenderStats& stats = impl.stats;
   stats.frameSeconds = std::chrono::duration<double>(Clock::now() - start).count();
