@@ -7,8 +7,11 @@ add_library(flypath_app
   plot_command.cpp
   preview_command.cpp
   render_command.cpp
+  render_manifest_check.cpp
+  render_plan.cpp
   scene_commands.cpp
-  sample_table.cpp)
+  sample_table.cpp
+  signals.cpp)
 target_include_directories(flypath_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_app
   PUBLIC flypath_parse flypath_path flypath_render flypath_image flypath_plot flypath_viewer flypath_sequence

@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "app/diagnostics_output.h"
+#include "app/signals.h"
 #include "core/error.h"
 
 #ifndef FLYPATH_VERSION
@@ -51,6 +52,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Help and version exit 0; usage errors are bad input.
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const flypath::app::Interrupted& e) {
+    // SIGINT / SIGTERM: the summary of what was finished, and the shell's 128 + signal.
+    std::fprintf(stderr, "flypath: %s\n", e.what());
+    return e.exitStatus();
   } catch (const flypath::IoError& e) {
     flypath::app::printError(e);
     return 1;

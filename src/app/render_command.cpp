@@ -14,6 +14,9 @@
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "app/diagnostics_output.h"
+#include "app/render_manifest_check.h"
+#include "app/render_plan.h"
+#include "app/signals.h"
 #include "image/async_image_writer.h"
 #include "image/image_format.h"
 #include "image/image_reader.h"
@@ -24,6 +27,7 @@
 #include "sequence/frame_list.h"
 #include "sequence/frame_pattern.h"
 #include "sequence/shard.h"
+#include "sequence/shard_environment.h"
 
 #ifndef FLYPATH_VERSION
 #define FLYPATH_VERSION "unknown"
@@ -43,7 +47,11 @@ struct RenderCommandOptions {
   std::optional<int> spp;
   std::optional<int> bounces;
   int threads = 0;
+  std::optional<int> shardCount;
+  std::optional<int> plan;
+  std::string isa;
   bool resume = false;
+  bool resumeAnyway = false;
   bool overwrite = false;
   bool preview = false;
   bool quiet = false;
@@ -83,9 +91,23 @@ std::vector<std::string> frameFileNames(const sequence::FramePattern& pattern,
   return names;
 }
 
-void runRender(const RenderCommandOptions& options) {
+// --shard K/N, or --shard auto from the farm's environment (sequence/shard_environment.h).
+sequence::Shard chooseShard(const RenderCommandOptions& options) {
+  if (options.shard != "auto") {
+    if (options.shardCount)
+      throw Error(SourceLoc{"--shard-count", 0, 0},
+                  "--shard-count only goes with --shard auto (--shard K/N names the count)");
+    return sequence::parseShard(options.shard);
+  }
+  return sequence::shardFromEnvironment(sequence::processEnvironment(), options.shardCount);
+}
+
+void runRender(RenderCommandOptions options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
+  // Ctrl-C / SIGTERM from here on stop the render cleanly (app/signals.h).
+  const StopSignals stopSignals;
+  if (options.resumeAnyway) options.resume = true;
   // Everything that can be checked before any work is checked first.
   // A name without a frame number is fine for a single frame (checked once the frames are
   // known, below).
@@ -109,13 +131,21 @@ void runRender(const RenderCommandOptions& options) {
   // One file name for several frames would write them all over each other; the whole
   // selection counts, before the shard, since every shard would write the same name.
   if (frames.size() != 1) pattern.requirePlaceholder();
-  if (!options.shard.empty())
-    frames = sequence::selectShard(frames, sequence::parseShard(options.shard));
+  const std::vector<int> allSelected = frames;
+  if (!options.shard.empty()) {
+    const sequence::Shard shard = chooseShard(options);
+    frames = sequence::selectShard(frames, shard);
+    if (!options.quiet && options.shard == "auto")
+      std::fprintf(stderr, "shard %d/%d (%s)\n", shard.index, shard.count,
+                   sequence::shardEnvironmentSource(sequence::processEnvironment()).c_str());
+  }
 
   render::RenderOptions renderOptions;
   renderOptions.samplesPerPixel = options.spp;
   renderOptions.maxBounces = options.bounces;
   renderOptions.threads = options.threads;
+  renderOptions.isa = options.isa;
+  renderOptions.cancel = &StopSignals::stopRequested();
   const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
   // PNG, JPEG and TIFF frames are exposed by the scene's render.exposure (in stops).
   writeOptions.toneMap.exposureStops = description.render.exposure;
@@ -132,6 +162,35 @@ void runRender(const RenderCommandOptions& options) {
   }
   renderOptions.width = width;
   renderOptions.height = height;
+  const render::ResolvedSettings resolved =
+      render::resolveSettings(description.render, renderOptions);
+
+  if (options.plan) {
+    printRenderPlan(description, renderOptions, sampled, allSelected, *options.plan, options.quiet);
+    return;
+  }
+
+  // Settings-safe resume: the folder's manifest must say the same settings (or the user says
+  // what to do about it) before any file is looked at or touched.
+  const std::filesystem::path folder =
+      std::filesystem::path(pattern.fileName(frames.empty() ? 0 : frames.front())).parent_path();
+  sequence::RenderManifest manifest =
+      renderManifest(options.sceneFile, options.pathFile, description, resolved, options.output,
+                     writeOptions.alpha, writeOptions.exrCompression, options.isa, FLYPATH_VERSION);
+  const ManifestPolicy policy = options.overwrite      ? ManifestPolicy::Replace
+                                : options.resumeAnyway ? ManifestPolicy::MixAnyway
+                                                       : ManifestPolicy::Refuse;
+  const std::vector<std::string> changes = checkManifest(folder, manifest, policy);
+  if (!changes.empty() && policy == ManifestPolicy::MixAnyway) {
+    std::string mixed;
+    for (const std::string& change : changes) {
+      std::fprintf(stderr, "warning: --resume-anyway: the folder's frames differ: %s\n",
+                   change.c_str());
+      mixed += (mixed.empty() ? "" : ", ") + change;
+    }
+    // The manifest says so, so that nobody takes the folder for one consistent render.
+    manifest.notes.emplace_back("mixed_settings", "frames of earlier settings kept: " + mixed);
+  }
 
   // Frames whose file exists: skipped when complete (--resume), replaced (--overwrite), or an
   // error before any work, so nothing is lost by accident.
@@ -154,6 +213,7 @@ void runRender(const RenderCommandOptions& options) {
   }
 
   prepareOutputFolders(frameFileNames(pattern, todo), options.quiet);
+  writeManifest(folder, manifest, !changes.empty());
   removeStaleTemporaryFiles(pattern, todo);
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
   const scene::Scene scene = scene::buildScene(description);
@@ -172,9 +232,19 @@ void runRender(const RenderCommandOptions& options) {
   image::AsyncImageWriter writer;
   const auto renderStart = Clock::now();
   std::uint64_t rays = 0;
+  std::optional<int> abandoned;  // the frame a signal stopped
+  size_t done = 0;
   for (size_t k = 0; k < todo.size(); ++k) {
     const path::CameraFrame& camera = sampled.frames[static_cast<size_t>(todo[k])];
-    render::Film film = renderer.renderFrame(camera, camera.fovYDegrees, camera.frame);
+    if (StopSignals::stopRequested()) break;
+    render::Film film;
+    try {
+      film = renderer.renderFrame(camera, camera.fovYDegrees, camera.frame);
+    } catch (const render::RenderCancelled&) {
+      abandoned = camera.frame;
+      break;
+    }
+    ++done;
     rays += renderer.stats().rays.total();
     image::ImageWriteJob job;
     job.path = pattern.fileName(camera.frame);
@@ -200,6 +270,17 @@ void runRender(const RenderCommandOptions& options) {
     }
   }
   writer.finish();
+  if (StopSignals::stopRequested()) {
+    // Interrupted: what was finished is on disk, whole; say what is left and how to go on.
+    const int signal = StopSignals::signal();
+    const std::string summary = fmt::format(
+        "interrupted by {}: {} of {} frames written ({} skipped as done before){}; {} left: "
+        "run the same command with --resume to finish them",
+        signalName(signal), done, todo.size(), skipped,
+        abandoned ? fmt::format(", frame {} abandoned", *abandoned) : std::string(),
+        todo.size() - done);
+    throw Interrupted(signal, summary);
+  }
   const double renderSeconds = std::chrono::duration<double>(Clock::now() - renderStart).count();
   const double totalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (!options.quiet)
@@ -244,8 +325,28 @@ void registerRenderCommand(CLI::App& app) {
                       "5,10,20-30; default: all");
   command->add_option("--shard", options->shard,
                       "K/N: render the K-th of N interleaved parts of the frames (frame i of the "
-                      "list goes to part i mod N + 1), so N machines split a sequence");
-  command->add_flag("--resume", options->resume, "Skip frames whose file is complete and readable");
+                      "list goes to part i mod N + 1), so N machines split a sequence; 'auto' "
+                      "reads it from Slurm, a Kubernetes indexed Job or GNU parallel");
+  command
+      ->add_option("--shard-count", options->shardCount,
+                   "With --shard auto: the number of tasks, where the farm does not say it "
+                   "(Kubernetes indexed Jobs, GNU parallel; or FLYPATH_SHARD_COUNT)")
+      ->check(wholeNumber(1, 1'000'000));
+  command->add_flag("--resume", options->resume,
+                    "Skip frames whose file is complete and readable (refused when the folder's "
+                    ".flypath-manifest.json records other settings)");
+  command->add_flag("--resume-anyway", options->resumeAnyway,
+                    "--resume even when the folder's frames were rendered with other settings");
+  command
+      ->add_option("--isa", options->isa,
+                   "Force Embree's kernels: sse4.2, avx2 or avx512 (default: the best the CPU "
+                   "has); for farms of mixed machines, see README")
+      ->check(CLI::IsMember({"sse4.2", "avx2", "avx512"}));
+  command
+      ->add_option("--plan", options->plan,
+                   "Print the frame split for N shards and each shard's estimated time from a "
+                   "short probe render, then exit (renders nothing to the output)")
+      ->check(wholeNumber(1, 1'000'000));
   command->add_flag("--overwrite", options->overwrite, "Render and replace existing frame files");
   command->add_option("--size", options->size, "Image size WIDTHxHEIGHT (default: the scene's)");
   command->add_option("--spp", options->spp, "Samples per pixel (default: the scene's)")
