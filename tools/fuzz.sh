@@ -7,7 +7,8 @@
 # written to build-fuzz/artifacts/TARGET/ and fails the run. Copy it into
 # tests/fuzz/regressions/TARGET/ with the fix: ctest replays those (fuzz_replay_TARGET).
 # Prints executions, coverage and crashes per target. Environment: FLYPATH_FUZZ_DIR,
-# FLYPATH_FUZZ_NO_BUILD=1 (run the targets as built).
+# FLYPATH_FUZZ_NO_BUILD=1 (run the targets as built), FLYPATH_FUZZ_KEEP_GOING=1 (record
+# crashes and carry on).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
@@ -50,6 +51,10 @@ for target in "${targets[@]}"; do
   artifacts=$build_dir/artifacts/$target
   mkdir -p "$artifacts"
   log=$build_dir/fuzz-$target.log
+  # FLYPATH_FUZZ_KEEP_GOING=1: fork mode that records a crash and carries on (to measure a
+  # target whose known finding is not fixed yet).
+  keep=()
+  [ -n "${FLYPATH_FUZZ_KEEP_GOING:-}" ] && keep=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   dict=()
   case $target in path_loader | scene_loader) dict=(-dict="$root/tests/fuzz/yaml.dict") ;; esac
   echo "flypath fuzz: $target for ${seconds} s (log: $log)" >&2
@@ -57,8 +62,9 @@ for target in "${targets[@]}"; do
   ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$root/tools/sanitize/lsan.supp \
     "$build_dir/tests/fuzz/fuzz_$target" "$build_dir/corpus/$target" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "${dict[@]}" >"$log" 2>&1 || status=$?
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+    -artifact_prefix="$artifacts/" "${dict[@]}" "${keep[@]}" >"$log" 2>&1 || status=$?
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' ||
+    grep -oE '^#[0-9]+' "$log" | tail -1 | tr -d '#' || echo '?')
   cov=$(grep -oE 'cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 || true)
   corpus=$(find "$build_dir/corpus/$target" -type f | wc -l)
   found=$(find "$artifacts" -type f | wc -l)

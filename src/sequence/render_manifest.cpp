@@ -34,9 +34,9 @@ nlohmann::ordered_json pairsJson(const Pairs& pairs) {
   return object;
 }
 
-bool readPairs(const nlohmann::json& json, const char* key, Pairs& into) {
+bool readPairs(const nlohmann::ordered_json& json, const char* key, Pairs& into) {
   if (!json.contains(key)) return true;
-  const nlohmann::json& object = json.at(key);
+  const nlohmann::ordered_json& object = json.at(key);
   if (!object.is_object()) return false;
   for (const auto& [name, value] : object.items()) {
     if (!value.is_string()) return false;
@@ -117,7 +117,7 @@ std::optional<RenderManifest> readManifest(const std::filesystem::path& folder) 
   const std::string broken =
       "this is not a flypath manifest (it should hold the settings the folder's frames were "
       "rendered with); remove it, or render with --overwrite";
-  nlohmann::json json = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  nlohmann::ordered_json json = nlohmann::ordered_json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
   if (!json.is_object() || !json.contains("flypath_manifest")) throw Error(at, broken);
   RenderManifest manifest;
   if (!json.contains("version") || !json["version"].is_string() || !json.contains("pattern") ||

@@ -24,7 +24,7 @@ std::optional<std::string> coordinateRangeProblem(std::span<const glm::dvec3> po
     if (largest > kMaxCoordinate)
       return what + " " + std::to_string(k) + " is " + pointText(p) + ": coordinates beyond ±" +
              numberText(kMaxCoordinate) +
-             " overflow double precision in the curve's lengths and derivatives; scale the "
+             " overflow double precision in lengths and derivatives; scale the "
              "scene down";
     magnitude = std::max(magnitude, largest);
   }
@@ -73,9 +73,9 @@ std::optional<std::string> knotRangeProblem(std::span<const double> knots) {
 std::optional<std::string> weightRangeProblem(std::span<const double> weights) {
   if (weights.empty()) return std::nullopt;
   for (size_t k = 0; k < weights.size(); ++k)
-    if (weights[k] > kMaxWeight || weights[k] < 1.0 / kMaxWeight)
+    if (weights[k] > kMaxWeight || weights[k] < kMinWeight)
       return "weight " + std::to_string(k) + " is " + numberText(weights[k]) +
-             ": weights must lie within " + numberText(1.0 / kMaxWeight) + " ... " +
+             ": weights must lie within " + numberText(kMinWeight) + " ... " +
              numberText(kMaxWeight) +
              " (the weighted points would overflow or vanish); only their ratios matter, so "
              "scale them all";

@@ -25,7 +25,8 @@ inline constexpr double kMinKnotSpan = 1e-30;
 // A non-zero span (or the control points' extent) below this fraction of the magnitude of
 // its numbers has lost all but the last few digits: 1e16 offsets with unit steps.
 inline constexpr double kMinRelativeSpread = 1e-9;
-// Weights within [1/kMaxWeight, kMaxWeight], and at most kMaxWeightRatio apart.
+// Weights within [kMinWeight, kMaxWeight], and at most kMaxWeightRatio apart.
+inline constexpr double kMinWeight = 1e-30;
 inline constexpr double kMaxWeight = 1e30;
 inline constexpr double kMaxWeightRatio = 1e15;
 

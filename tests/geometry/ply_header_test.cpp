@@ -47,7 +47,7 @@ TEST(PlyHeader, NamesTheBadLine) {
             "list COUNT_TYPE TYPE NAME'");
   EXPECT_EQ(problem("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"),
             "the PLY header has no end_header line");
-  EXPECT_EQ(problem(std::string("ply\nformat ascii 1.0\ncomment a\0b\n", 30)),
+  EXPECT_EQ(problem(std::string("ply\nformat ascii 1.0\ncomment a\0b\n", 33)),
             "line 3: the PLY header holds a NUL byte; it must be text up to end_header");
 }
 

@@ -52,11 +52,11 @@ TEST(NumericLimits, HugeCoordinatesAreAnOverflowNotAZeroLength) {
   EXPECT_EQ(pathError(kHead + "curve: {type: bezier, points: [[1e308, 1e308, 1e308], [1e308, "
                               "1e308, 1e308], [1e308, 1e308, 1e308]]}\n"),
             "x.yaml:3:31: error: curve.points: control point 0 is [1e+308, 1e+308, 1e+308]: "
-            "coordinates beyond ±1e+50 overflow double precision in the curve's lengths and "
+            "coordinates beyond ±1e+50 overflow double precision in lengths and "
             "derivatives; scale the scene down");
   EXPECT_EQ(pathError(kHead + "curve: {type: bspline, order: 2, points: [[0,0,0], [1e60,0,0]]}\n"),
             "x.yaml:3:42: error: curve.points: control point 1 is [1e+60, 0, 0]: coordinates "
-            "beyond ±1e+50 overflow double precision in the curve's lengths and derivatives; "
+            "beyond ±1e+50 overflow double precision in lengths and derivatives; "
             "scale the scene down");
   // 1e50 itself is still a valid, finite path.
   EXPECT_EQ(pathError(kHead + "curve: {type: bezier, points: [[0,0,0], [1e50,1e50,0]]}\n"),
@@ -98,12 +98,12 @@ TEST(NumericLimits, TinyAndOffsetKnotSpansAreLocatedAtTheKnots) {
 TEST(NumericLimits, WeightsOutOfRange) {
   EXPECT_EQ(pathError(kHead + "curve: {type: nurbs, order: 3, points: [[0,0,0], [1,1,0], "
                               "[2,0,0]], weights: [1, 1e200, 1]}\n"),
-            "x.yaml:3:31: error: curve.weights: weight 1 is 1e+200: weights must lie within "
+            "x.yaml:3:40: error: curve.weights: weight 1 is 1e+200: weights must lie within "
             "1e-30 ... 1e+30 (the weighted points would overflow or vanish); only their ratios "
             "matter, so scale them all");
   EXPECT_EQ(pathError(kHead + "curve: {type: nurbs, order: 3, points: [[0,0,0], [1,1,0], "
                               "[2,0,0]], weights: [1e-10, 1, 1e10]}\n"),
-            "x.yaml:3:31: error: curve.weights: the weights range from 1e-10 to 10000000000: "
+            "x.yaml:3:40: error: curve.weights: the weights range from 1e-10 to 1e+10: "
             "more than 1e+15 apart, the smaller ones lose all their digits in the weighted sums");
 }
 
@@ -118,7 +118,9 @@ TEST(NumericLimits, NumbersBeyondDoubleAreNotFinite) {
 TEST(NumericLimits, SceneSurfacesAreCheckedToo) {
   EXPECT_EQ(sceneError("objects:\n  - type: nurbs_patch\n    order: 2\n    points: [[[0,0,0], "
                        "[1,0,0]], [[0,1,0], [1e300,1,0]]]\n"),
-            "no error" /* replaced below once known */);
+            "s.yaml:2:5: error: objects[0]: control point 3 is [1e+300, 1, 0]: coordinates "
+            "beyond ±1e+50 overflow double precision in lengths and derivatives; scale the "
+            "scene down");
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ TEST(NumericRange, CoordinatesAndSpread) {
   EXPECT_FALSE(coordinateRangeProblem(std::vector<glm::dvec3>{{0, 0, 0}, {1e50, -1e50, 3}}));
   EXPECT_EQ(coordinateRangeProblem(std::vector<glm::dvec3>{{0, 0, 0}, {0, 0, -2e50}}),
             "control point 1 is [0, 0, -2e+50]: coordinates beyond ±1e+50 overflow double "
-            "precision in the curve's lengths and derivatives; scale the scene down");
+            "precision in lengths and derivatives; scale the scene down");
   // Coincident points are not a precision problem (samplePath reports a zero length).
   EXPECT_FALSE(coordinateRangeProblem(std::vector<glm::dvec3>{{5e15, 0, 0}, {5e15, 0, 0}}));
   // A million units from the origin with millimetre steps is fine; 1e16 with 1 is not.
@@ -73,7 +73,7 @@ TEST(NumericRange, SurfacesUseTheSameChecks) {
   surface.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1e300, 1, 0}};
   EXPECT_EQ(surfaceProblem(surface),
             "control point 3 is [1e+300, 1, 0]: coordinates beyond ±1e+50 overflow double "
-            "precision in the curve's lengths and derivatives; scale the scene down");
+            "precision in lengths and derivatives; scale the scene down");
 }
 
 }  // namespace
