@@ -213,11 +213,12 @@ void runRender(RenderCommandOptions options) {
   }
 
   prepareOutputFolders(frameFileNames(pattern, todo), options.quiet);
-  writeManifest(folder, manifest, !changes.empty());
   removeStaleTemporaryFiles(pattern, todo);
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
   const scene::Scene scene = scene::buildScene(description);
   render::Renderer renderer(scene, renderOptions);
+  // Written once the scene built: a scene that fails to build leaves the folder untouched.
+  writeManifest(folder, manifest, !changes.empty());
   const render::ResolvedSettings& settings = renderer.settings();
   if (!options.quiet) {
     const render::RenderStats stats = renderer.stats();

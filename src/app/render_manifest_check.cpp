@@ -56,6 +56,10 @@ sequence::RenderManifest renderManifest(const std::string& sceneFile, const std:
                                     [&](const auto& input) { return input.first == name; });
       if (!seen) manifest.inputs.emplace_back(name, sequence::fileFingerprint(mesh->file));
     }
+  if (scene.environment.kind == scene::Environment::Kind::Map && !scene.environment.file.empty())
+    manifest.inputs.emplace_back(
+        "environment " + std::filesystem::path(scene.environment.file).filename().string(),
+        sequence::fileFingerprint(scene.environment.file));
   const std::string format = extensionOf(outputPattern);
   auto& s = manifest.settings;
   s.emplace_back("size", std::to_string(settings.width) + "x" + std::to_string(settings.height));

@@ -13,8 +13,8 @@
 
 namespace flypath::app {
 
-// What the manifest records for a render: the contents of the scene, the path and every
-// mesh file the scene uses; the resolved size, spp, bounces, seed and seed mode; the file
+// What the manifest records for a render: the contents of the scene, the path, every mesh
+// file the scene uses and its environment map; the resolved size, spp, bounces, seed and seed mode; the file
 // format and what changes its bytes (alpha, EXR compression, the exposure of tone-mapped
 // formats); and, as a note, the Embree kernels asked for (--isa).
 sequence::RenderManifest renderManifest(const std::string& sceneFile, const std::string& pathFile,

@@ -50,10 +50,12 @@ class RenderCommand : public FlypathCli {
     args.insert(args.end(), extra.begin(), extra.end());
     return run(args);
   }
+  // The folder's files but its .flypath-manifest.json (render_faults_test.cpp tests that).
   std::map<std::string, std::string> contents(const fs::path& folder) const {
     std::map<std::string, std::string> files;
     for (const auto& entry : fs::directory_iterator(folder))
-      files[entry.path().filename().string()] = readFile(entry.path());
+      if (entry.path().filename() != ".flypath-manifest.json")
+        files[entry.path().filename().string()] = readFile(entry.path());
     return files;
   }
 };
