@@ -99,6 +99,7 @@ TEST_F(OutputFolder, EveryCommandCreatesMissingNestedFoldersAndSaysSoOnce) {
     std::set<std::string> files;
     for (const auto& entry : fs::directory_iterator(folder))
       files.insert(entry.path().filename().string());
+    files.erase(".flypath-manifest.json");  // render's settings record (render_faults_test)
     EXPECT_EQ(files, writtenFiles(command)) << command;
     EXPECT_EQ(occurrences(r.err, "created the folder " + folder.string() + "\n"), 1u)
         << command << ": " << r.err;
@@ -186,7 +187,8 @@ TEST_F(OutputFolder, ASingleFrameMayBeWrittenToANameWithoutANumber) {
       run({"render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(), "--frames",
            "4", "-o", (work_ / "stills" / "still.png").string(), "-q"});
   ASSERT_EQ(r.status, 0) << describe(r);
-  EXPECT_EQ(tree(work_), (std::set<std::string>{"stills", "stills/still.png"}));
+  EXPECT_EQ(tree(work_), (std::set<std::string>{"stills", "stills/.flypath-manifest.json",
+                                                 "stills/still.png"}));
   auto in = OIIO::ImageInput::open((work_ / "stills" / "still.png").string());
   ASSERT_TRUE(in) << OIIO::geterror();
   EXPECT_EQ(in->spec().width, 32);
