@@ -35,6 +35,7 @@ const glm::dvec3 kUp{0.12, 0.47, 0.71};
 const glm::dvec3 kFallback{1.00, 0.50, 0.05};
 const glm::dvec3 kNearVertical{0.89, 0.47, 0.76};
 const glm::dvec3 kLookAt{0.55, 0.34, 0.29};
+const glm::dvec3 kWaypoint{0.85, 0.15, 0.55};
 const glm::dvec3 kBoundsLine{0.62, 0.62, 0.64};
 // The scene's lightest grey (for the legend; drawSceneLayer shades below it).
 const glm::dvec3 kSceneFill{0.90, 0.90, 0.91};
@@ -239,6 +240,7 @@ PixelRect labelBox(cairo_t* cr, const std::string& text, glm::dvec2 at, const Te
   return {x, y, w, height};
 }
 const TextStyle kLabelText{11.0, false, kInk};
+const TextStyle kWaypointText{10.5, true, glm::dvec3(0.6, 0.08, 0.38)};
 const TextStyle kPanelTitle{12.0, true, kInk};
 
 // ---- the scene ----
@@ -708,6 +710,51 @@ void drawMarkers(cairo_t* cr, const Project& project, const PlotData& data) {
   }
 }
 
+// Waypoints of an interpolating curve (filled orange dots, with their key times when timed),
+// and a moving look-at target: its track (brown, dashed) and where it is at the gaze frames.
+void drawWaypointsAndTarget(cairo_t* cr, const Project& project, const PlotData& data,
+                            LabelPlacer& labels) {
+  const path::CameraPath& path = *data.input.path;
+  const std::vector<path::CameraFrame>& frames = data.input.sampled->frames;
+  if (path.camera.target) {
+    std::vector<std::optional<glm::dvec2>> track;
+    for (const path::CameraFrame& frame : frames)
+      track.push_back(frame.target ? project(*frame.target) : std::nullopt);
+    cairo_save(cr);
+    const double dash[] = {5.0, 3.0};
+    cairo_set_dash(cr, dash, 2, 0.0);
+    polylinePath(cr, track);
+    setColor(cr, kLookAt);
+    cairo_set_line_width(cr, 1.4);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    for (size_t f = 0; f < frames.size(); f += static_cast<size_t>(data.gazeEvery)) {
+      if (!frames[f].target) continue;
+      const auto q = project(*frames[f].target);
+      const auto p = project(frames[f].position);
+      if (!q) continue;
+      if (p) strokeLine(cr, *p, *q, glm::mix(kLookAt, glm::dvec3(1.0), 0.55), 0.7);
+      ring(cr, *q, 3.5, kLookAt, 1.4);
+    }
+  }
+  for (const path::Waypoint& waypoint : path.travel.waypoints) {
+    const auto q = project(waypoint.position);
+    if (!q) continue;
+    circle(cr, *q, 4.0);
+    setColor(cr, kWaypoint);
+    cairo_fill_preserve(cr);
+    setColor(cr, kInk);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    if (waypoint.timeSeconds) {
+      const std::string text = fmt::format("{:g} s", *waypoint.timeSeconds);
+      const glm::dvec2 at = *q + glm::dvec2(7.0, -7.0);
+      if (labels.place(labelBox(cr, text, at, kWaypointText, HAlign::Left, VAlign::Baseline)))
+        drawText(cr, text, at, kWaypointText, HAlign::Left, VAlign::Baseline);
+    }
+  }
+}
+
 // ---- panels ----
 
 void drawPanelFrame(cairo_t* cr, const PixelRect& r) {
@@ -787,6 +834,8 @@ void drawPathLayers(cairo_t* cr, const PanelView& view, const PlotData& data,
   else
     drawFrustums(cr, project, data);
   drawMarkers(cr, project, data);
+  // Over the start and end marks: the first and last waypoints sit on them.
+  drawWaypointsAndTarget(cr, project, data, labels);
 }
 
 void drawOrthoPanel(cairo_t* cr, const OrthoMapping& m, const PlotData& data,
@@ -1197,10 +1246,25 @@ void writePathPlot(const std::string& file, const PathPlotInput& input,
   drawStripChart(cr, data.layout.speedChart,
                  {"speed", "units/s", [](const CurveSample& s) { return s.speed; }, true}, data,
                  false);
-  drawStripChart(cr, data.layout.curvatureChart,
+  // With a keyed fov, the curvature chart's space is shared with a chart of the fov.
+  const path::PathSummary& summary = input.sampled->summary;
+  const bool fovChart = summary.maxFovYDegrees > summary.minFovYDegrees;
+  PixelRect curvatureRect = data.layout.curvatureChart;
+  PixelRect fovRect = curvatureRect;
+  if (fovChart) {
+    curvatureRect.height = 0.5 * (data.layout.curvatureChart.height - 14.0);
+    fovRect.y = curvatureRect.bottom() + 14.0;
+    fovRect.height = curvatureRect.height;
+  }
+  drawStripChart(cr, curvatureRect,
                  {"curvature", "1/units (|p' x p''| / |p'|^3)",
                   [](const CurveSample& s) { return s.curvature; }, false},
-                 data, true);
+                 data, !fovChart);
+  if (fovChart)
+    drawStripChart(cr, fovRect,
+                   {"field of view", "degrees, vertical",
+                    [](const CurveSample& s) { return s.fovYDegrees; }, false},
+                   data, true);
   writeFileWhole(file, canvas.finish());
 }
 

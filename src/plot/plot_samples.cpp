@@ -47,6 +47,7 @@ std::vector<CurveSample> sampleForPlot(const path::CameraPath& path,
         s.speed = motion.speed;
         s.curvature = curvature(motion.curve);
       }
+      s.fovYDegrees = path.camera.fovYDegrees.valueAt(s.timeSeconds);
       samples.push_back(s);
     }
   }

@@ -20,6 +20,7 @@ struct CurveSample {
   // |p' x p''| / |p'|^3, 1 / units, independent of how the curve is parameterized; NaN where
   // the velocity vanishes and the curvature is undefined.
   double curvature = 0.0;
+  double fovYDegrees = 0.0;  // camera.fov at this time
 };
 
 // At least `minCount` samples from the first frame to the last: every frame as sampled, and

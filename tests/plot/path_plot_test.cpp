@@ -16,6 +16,7 @@
 #include "plot/colormap.h"
 #include "plot/plot_samples.h"
 #include "plot_test_support.h"
+#include "spline/interpolation.h"
 
 namespace flypath::plot {
 namespace {
@@ -138,7 +139,8 @@ TEST(PathPlot, SceneObjectsAppearBehindThePath) {
   writePathPlot(folder.file("slab.png"), plot.input, plot.options);
   const Picture empty = testing::readPicture(folder.file("empty.png"));
   const Picture withSlab = testing::readPicture(folder.file("slab.png"));
-  const OrthoMapping& top = pathPlotLayout(plot.input, plot.options).ortho[0];
+  const PathPlotLayout topLayout = pathPlotLayout(plot.input, plot.options);
+  const OrthoMapping& top = topLayout.ortho[0];
   // Just inside the slab's corner (off the grid lines at whole units) it is grey, and white
   // without it; outside the slab the pictures agree.
   const glm::dvec2 inside = top.toPixel({4.45, 4.45, 0.0});
@@ -240,7 +242,8 @@ TEST(PathPlot, AStraightPathOfConstantSpeedDrawsInOneColour) {
   TempFolder folder;
   writePathPlot(folder.file("line.png"), input, options);
   const Picture picture = testing::readPicture(folder.file("line.png"));
-  const OrthoMapping& top = pathPlotLayout(input, options).ortho[0];
+  const PathPlotLayout topLayout = pathPlotLayout(input, options);
+  const OrthoMapping& top = topLayout.ortho[0];
   const glm::dvec3 expected = viridis(0.5) * 255.0;
   const glm::dvec2 q = top.toPixel({5.0, 1.0, 0.5});
   EXPECT_LT(glm::length(picture.rgb(int(q.x), int(q.y)) - expected), 3.0)
@@ -290,7 +293,8 @@ TEST(PathPlot, VanishingVelocityFramesAreRingedInOrange) {
   TempFolder folder;
   writePathPlot(folder.file("cusp.png"), input, options);
   const Picture picture = testing::readPicture(folder.file("cusp.png"));
-  const OrthoMapping& top = pathPlotLayout(input, options).ortho[0];
+  const PathPlotLayout topLayout = pathPlotLayout(input, options);
+  const OrthoMapping& top = topLayout.ortho[0];
   const glm::dvec2 at = top.toPixel(sampled.frames[0].position);
   EXPECT_GT(countColour(picture, top.panel, kOrange, 40.0, at, 9.0), 20);
   EXPECT_EQ(countColour(picture, top.panel, kOrange, 40.0),
@@ -441,7 +445,8 @@ TEST(PathPlot, KnotsAndFrameTicksAreWhereTheirPointsProject) {
   TempFolder folder;
   writePathPlot(folder.file("knots.png"), input, options);
   const Picture picture = testing::readPicture(folder.file("knots.png"));
-  const OrthoMapping& top = pathPlotLayout(input, options).ortho[0];
+  const PathPlotLayout topLayout = pathPlotLayout(input, options);
+  const OrthoMapping& top = topLayout.ortho[0];
   // Ink (a neutral grey or black, antialiased lines included) within `radius` pixels.
   const auto inkNear = [&](glm::dvec2 q, double radius) {
     for (int dy = -int(radius); dy <= int(radius); ++dy)
@@ -492,6 +497,42 @@ TEST(PathPlot, SvgHoldsTheCurveInViridisStrokes) {
   }
   EXPECT_GT(strokes, 100);
   EXPECT_GT(curveStrokes, 50) << "runs of the curve in the colours of its speed";
+}
+
+}  // namespace
+}  // namespace flypath::plot
+
+namespace flypath::plot {
+namespace {
+
+const glm::dvec3 kMagenta(217, 38, 140);  // kWaypoint in path_plot.cpp
+
+// Waypoints are filled magenta dots where their points project (and only there); a moving
+// target's track is drawn in the look-at brown where its frames' targets project.
+TEST(PathPlot, WaypointsAndTheMovingTargetAreWhereTheyProject) {
+  spline::InterpolationInput input;
+  input.points = {{0.0, 0.0, 0.0}, {6.0, 1.0, 0.0}, {8.0, 7.0, 0.0}, {2.0, 9.0, 0.0}};
+  const spline::Interpolant interpolant = spline::interpolate(input);
+  path::CameraPath path = testing::makePath(path::PathCurve(interpolant.curve), 49);
+  for (size_t k = 0; k < input.points.size(); ++k)
+    path.travel.waypoints.push_back({input.points[k], interpolant.parameters[k], std::nullopt});
+  path.camera.target = path::LookTarget{
+      path::PathCurve(spline::BezierCurve{{{-3.0, 5.0, 0.0}, {-3.0, 12.0, 0.0}}}), {}, {}};
+  PlotCase plot(std::move(path), "waypoints.yaml", 1000, 800);
+  TempFolder folder;
+  writePathPlot(folder.file("wp.png"), plot.input, plot.options);
+  const Picture picture = testing::readPicture(folder.file("wp.png"));
+  const PathPlotLayout topLayout = pathPlotLayout(plot.input, plot.options);
+  const OrthoMapping& top = topLayout.ortho[0];
+  int near = 0;
+  for (const glm::dvec3& p : input.points) {
+    const int count = countColour(picture, top.panel, kMagenta, 40.0, top.toPixel(p), 7.0);
+    EXPECT_GT(count, 15) << "waypoint " << p.x << "," << p.y;
+    near += count;
+  }
+  EXPECT_EQ(countColour(picture, top.panel, kMagenta, 40.0), near) << "magenta only at waypoints";
+  // The target's track, halfway along it.
+  EXPECT_GT(countColour(picture, top.panel, kBrown, 40.0, top.toPixel({-3.0, 8.5, 0.0}), 4.0), 3);
 }
 
 }  // namespace
