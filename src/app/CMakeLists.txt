@@ -3,6 +3,7 @@ add_library(flypath_app
   command_support.cpp
   diagnostics_output.cpp
   explicit_path.cpp
+  export_command.cpp
   path_commands.cpp
   plot_command.cpp
   preview_command.cpp
@@ -14,7 +15,7 @@ add_library(flypath_app
   signals.cpp)
 target_include_directories(flypath_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_app
-  PUBLIC flypath_parse flypath_path flypath_render flypath_image flypath_plot flypath_viewer flypath_sequence
+  PUBLIC flypath_parse flypath_export flypath_path flypath_render flypath_image flypath_plot flypath_viewer flypath_sequence
     flypath_core
     CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json flypath_warnings)

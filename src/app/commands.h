@@ -13,5 +13,6 @@ void registerTessellateCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerPlotCommand(CLI::App& app);
 void registerPreviewCommand(CLI::App& app);
+void registerExportCommand(CLI::App& app);
 
 }  // namespace flypath::app

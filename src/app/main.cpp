@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   flypath::app::registerRenderCommand(app);
   flypath::app::registerPlotCommand(app);
   flypath::app::registerPreviewCommand(app);
+  flypath::app::registerExportCommand(app);
   // A first word that is neither an option nor a command is a mistyped command.
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
