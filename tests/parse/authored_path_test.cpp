@@ -333,3 +333,48 @@ TEST(MovingTarget, ReachingTheTargetFallsBackToTheVelocityAndIsListed) {
 
 }  // namespace
 }  // namespace flypath::parse
+
+namespace flypath::parse {
+namespace {
+
+// The remaining new errors, each with its whole text.
+TEST(AuthoredPathErrors, EveryOtherNewErrorIsLocatedAndSaysWhatIsAllowed) {
+  const std::string head = "fps: 24\nframes: 9\n";
+  const std::string line = "curve: {type: bezier, points: [[0,0,0],[1,0,0]]}\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"curve: {type: bspline, closed: true, order: 3, knots: [0,0,0,1,2,2,2], points: "
+       "[[0,0,0],[1,0,0],[1,1,0],[0,1,0]]}\n",
+       "x.yaml:3:32: error: curve.closed with explicit knots: the curve must end where it "
+       "starts, but it starts at [0, 0, 0] and ends at [0, 1, 0]"},
+      {"curve: {type: bspline, order: 2, points: [[0,0,0],[1,0,0],[1,1,0]], waypoint_params: "
+       "[0, 0.5, 1]}\n",
+       "x.yaml:3:95: error: curve.waypoint_params[2] is 1; waypoint parameters increase from "
+       "the start of the domain, 0, to its end, 2"},
+      {"curve: {type: bspline, order: 2, points: [[0,0,0],[1,0,0],[1,1,0]], times: [0, 1, 2]}\n",
+       "x.yaml:3:76: error: curve.times needs curve.waypoint_params on a 'bspline' curve: the "
+       "parameters the times belong to"},
+      {"curve: {type: bspline, closed: true, points: [[0,0,0],[1,0,0]], order: 2}\n",
+       "x.yaml:3:46: error: a closed curve needs at least 3 control points, got 2"},
+      {"curve: {type: orbit, center: [0,0,0], radius: 1, axis: [0,0,0]}\n",
+       "x.yaml:3:56: error: curve.axis is the zero vector; give the direction the orbit turns "
+       "about, e.g. [0, 0, 1]"},
+      {"curve: {type: orbit, center: [0,0,0], radius: 1, turns: 0}\n",
+       "x.yaml:3:57: error: curve.turns 0 is out of range; give a non-zero number of turns "
+       "(negative turns clockwise), at most 1000"},
+      {"curve: {type: interpolate, points: [[0,0,0],[1,0,0]], tangents: [1,0,0]}\n",
+       "x.yaml:3:65: error: curve.tangents must be a mapping from point index to a vector, e.g. "
+       "{0: [1, 0, 0]}"},
+      {line + "camera: {fov: []}\n",
+       "x.yaml:4:15: error: camera.fov has no keys; give a number or at least one {time, value}"},
+      {line + "camera: {fov: {time: 0}}\n",
+       "x.yaml:4:15: error: camera.fov must be a number or a list of keys [{time: 0, value: "
+       "...}, ...]"},
+      {line + "camera: {look: {at: [1,2,3], curve: {type: bezier, points: [[0,0,0],[1,0,0]]}}}\n",
+       "x.yaml:4:37: error: give camera.look either 'at' (a fixed point) or 'curve' (a moving "
+       "target), not both"},
+  };
+  for (const auto& [body, expected] : cases) EXPECT_EQ(errorOf(head + body), expected) << body;
+}
+
+}  // namespace
+}  // namespace flypath::parse
