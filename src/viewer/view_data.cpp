@@ -159,6 +159,7 @@ ViewData buildViewData(const ViewInput& input, const ViewOptions& options) {
     c["fov"] = f.fovYDegrees;
     c["roll"] = f.rollDegrees;
     c["speed"] = f.speed;
+    if (f.target) c["target"] = vec(*f.target);
     frames.push_back(std::move(c));
   }
   json["frames"] = std::move(frames);
@@ -187,7 +188,14 @@ ViewData buildViewData(const ViewInput& input, const ViewOptions& options) {
   Json knots = Json::array();
   for (const glm::dvec3& k : plot::knotPositions(path.curve)) knots.push_back(vec(k));
   json["knots"] = std::move(knots);
-  json["waypoints"] = Json::array();
+  Json waypoints = Json::array();
+  for (const path::Waypoint& w : path.travel.waypoints) {
+    Json entry;
+    entry["position"] = vec(w.position);
+    entry["time"] = w.timeSeconds ? Json(*w.timeSeconds) : Json(nullptr);
+    waypoints.push_back(std::move(entry));
+  }
+  json["waypoints"] = std::move(waypoints);
   if (path.camera.lookAt) {
     json["lookAt"] = vec(*path.camera.lookAt);
     pathBounds.add(*path.camera.lookAt);
