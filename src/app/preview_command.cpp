@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "app/auto_exposure.h"
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "image/tone_map.h"
@@ -35,6 +36,7 @@ struct PreviewCommandOptions {
   int columns = 0;
   int threads = 0;
   bool quiet = false;
+  std::optional<std::string> exposure;  // --exposure: auto or stops
 };
 
 // The largest contact sheet, in pixels each way (Cairo draws images up to 32767).
@@ -44,6 +46,7 @@ void runPreview(const PreviewCommandOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   plot::plotFormatFromPath(options.output);
+  const std::optional<ExposureSetting> exposureOption = parseExposureOption(options.exposure);
   int width = 320, height = 180;
   if (!options.size.empty())
     std::tie(width, height) = parseImageSize(options.size, "--size", parse::kMaxImageSide);
@@ -75,8 +78,10 @@ void runPreview(const PreviewCommandOptions& options) {
   renderOptions.maxBounces = options.bounces;
   renderOptions.threads = options.threads;
   render::Renderer renderer(scene, renderOptions);
+  // The exposure the render of the sequence gets (auto meters the same pass as render does).
+  const ExposureSetting exposure = exposureSetting(scene.render, exposureOption);
   image::ToneMapSettings toneMap;
-  toneMap.exposureStops = scene.render.exposure;
+  toneMap.exposureStops = chooseExposure(exposure, renderer, sampled, scene.render, options.quiet);
 
   plot::ContactSheet sheet;
   sheet.title = fmt::format("{}   along   {}", options.sceneFile, options.pathFile);
@@ -102,11 +107,13 @@ void runPreview(const PreviewCommandOptions& options) {
   const double renderSeconds = std::chrono::duration<double>(Clock::now() - renderStart).count();
   // Only what the inputs determine goes on the sheet (not the render time), so the same
   // command gives the same file.
-  sheet.subtitle =
-      fmt::format("{} of {} frames ({:.3g} s at {:g} fps), {}x{}, {} spp, {} bounce{}",
-                  frames.size(), sampled.summary.frameCount, sampled.summary.durationSeconds,
-                  sampled.summary.fps, width, height, renderer.settings().samplesPerPixel,
-                  renderer.settings().maxBounces, renderer.settings().maxBounces == 1 ? "" : "s");
+  sheet.subtitle = fmt::format(
+      "{} of {} frames ({:.3g} s at {:g} fps), {}x{}, {} spp, {} bounce{}, "
+      "exposure {:+.2f}{}",
+      frames.size(), sampled.summary.frameCount, sampled.summary.durationSeconds,
+      sampled.summary.fps, width, height, renderer.settings().samplesPerPixel,
+      renderer.settings().maxBounces, renderer.settings().maxBounces == 1 ? "" : "s",
+      toneMap.exposureStops, exposure.metered ? " (auto)" : "");
   plot::writeContactSheet(options.output, sheet);
   if (!options.quiet)
     std::fprintf(
@@ -145,6 +152,9 @@ void registerPreviewCommand(CLI::App& app) {
       ->check(wholeNumber(0, 1024));
   command->add_option("--threads", options->threads, "Worker threads (default 0: all cores)")
       ->check(wholeNumber(0, 1024));
+  command->add_option("--exposure", options->exposure,
+                      "auto (metered as render meters the sequence) or stops; default: the "
+                      "scene's render.exposure");
   command->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
   command->callback([options] { runPreview(*options); });
 }

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "app/auto_exposure.h"
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "app/diagnostics_output.h"
@@ -57,6 +58,7 @@ struct RenderCommandOptions {
   bool quiet = false;
   bool noAlpha = false;
   std::string exrCompression = "zip";
+  std::optional<std::string> exposure;  // --exposure: auto or stops
 };
 
 // A render killed outright (SIGKILL, power loss) leaves the temporary file of the frame it
@@ -120,6 +122,7 @@ void runRender(RenderCommandOptions options) {
   writeOptions.alpha = !options.noAlpha;
   writeOptions.exrCompression = options.exrCompression;
   image::validateWriteOptions(writeOptions, SourceLoc{"--exr-compression", 0, 0});
+  const std::optional<ExposureSetting> exposureOption = parseExposureOption(options.exposure);
 
   const path::CameraPath cameraPath = parse::loadCameraPath(options.pathFile);
   const path::SampledPath sampled = path::samplePath(cameraPath);
@@ -147,8 +150,9 @@ void runRender(RenderCommandOptions options) {
   renderOptions.isa = options.isa;
   renderOptions.cancel = &StopSignals::stopRequested();
   const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
-  // PNG, JPEG and TIFF frames are exposed by the scene's render.exposure (in stops).
-  writeOptions.toneMap.exposureStops = description.render.exposure;
+  // PNG, JPEG and TIFF frames are exposed by --exposure or the scene's render.exposure: stops,
+  // or auto, metered below once the scene is built.
+  const ExposureSetting exposure = exposureSetting(description.render, exposureOption);
   int width = description.render.width;
   int height = description.render.height;
   if (!options.size.empty())
@@ -230,6 +234,11 @@ void runRender(RenderCommandOptions options) {
                  settings.threads);
   }
 
+  // One exposure for every frame of the sequence (nothing to meter when nothing is rendered).
+  writeOptions.toneMap.exposureStops =
+      todo.empty() ? exposure.stops
+                   : chooseExposure(exposure, renderer, sampled, description.render, options.quiet);
+
   image::AsyncImageWriter writer;
   const auto renderStart = Clock::now();
   std::uint64_t rays = 0;
@@ -260,6 +269,8 @@ void runRender(RenderCommandOptions options) {
     job.metadata.samplesPerPixel = settings.samplesPerPixel;
     job.metadata.seed = settings.seed;
     job.metadata.version = FLYPATH_VERSION;
+    job.metadata.exposureStops = writeOptions.toneMap.exposureStops;
+    job.metadata.exposureMetered = exposure.metered;
     writer.submit(std::move(job));
     if (!options.quiet) {
       const double elapsed = std::chrono::duration<double>(Clock::now() - renderStart).count();
@@ -361,6 +372,11 @@ void registerRenderCommand(CLI::App& app) {
   command->add_flag("--preview", options->preview,
                     "Fast low-quality pass: a quarter of the size, 1 spp, 1 bounce");
   command->add_flag("--no-alpha", options->noAlpha, "Write no alpha channel");
+  command->add_option("--exposure", options->exposure,
+                      "Exposure of PNG, JPEG and TIFF frames: auto (one exposure for the whole "
+                      "sequence, metered from a fast pass over 12 evenly spaced frames: the "
+                      "median luminance to middle grey) or stops (+1 doubles); default: the "
+                      "scene's render.exposure");
   command->add_option("--exr-compression", options->exrCompression,
                       "EXR compression: zip (default), piz, dwaa:45, none, ...");
   command->add_flag("-q,--quiet", options->quiet, "No progress on stderr");

@@ -10,6 +10,7 @@ pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO>=2.4 I
 find_package(Threads REQUIRED)
 add_library(flypath_image
   async_image_writer.cpp
+  exposure_meter.cpp
   image_format.cpp
   image_reader.cpp
   radiance_image.cpp

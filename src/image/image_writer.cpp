@@ -86,7 +86,8 @@ void setCameraMatrix(OIIO::ImageSpec& spec, const char* name, const glm::dmat4& 
   spec.attribute(name, OIIO::TypeMatrix44, values);
 }
 
-void setMetadata(OIIO::ImageSpec& spec, const FloatImage& film, const FrameMetadata& metadata) {
+void setMetadata(OIIO::ImageSpec& spec, const FloatImage& film, const FrameMetadata& metadata,
+                 ImageFormat format) {
   const double aspect = static_cast<double>(film.width) / static_cast<double>(film.height);
   setCameraMatrix(spec, "worldtocamera", exrCameraFromWorld(metadata.worldFromCamera));
   setCameraMatrix(spec, "worldtoscreen",
@@ -98,6 +99,15 @@ void setMetadata(OIIO::ImageSpec& spec, const FloatImage& film, const FrameMetad
   spec.attribute("flypath:spp", metadata.samplesPerPixel);
   spec.attribute("flypath:seed", std::to_string(metadata.seed));
   spec.attribute("flypath:version", metadata.version);
+  spec.attribute("flypath:exposure_mode", metadata.exposureMetered ? "auto" : "fixed");
+  // PNG keeps only text attributes: the stops as text there (read back exactly, %.17g).
+  if (format == ImageFormat::Png) {
+    char stops[32];
+    std::snprintf(stops, sizeof stops, "%.17g", metadata.exposureStops);
+    spec.attribute("flypath:exposure", std::string(stops));
+  } else {
+    spec.attribute("flypath:exposure", OIIO::TypeDesc::DOUBLE, &metadata.exposureStops);
+  }
   spec.attribute("Software", "flypath " + metadata.version);
   // OpenEXR stamps a capture date (capDate) on every file unless one is given, which would
   // make two renders of the same frame differ. A frame depends on its inputs only, so it
@@ -204,7 +214,7 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
   }
 
   OIIO::ImageSpec spec(film.width, film.height, channels, fileType);
-  setMetadata(spec, film, metadata);
+  setMetadata(spec, film, metadata, format);
   switch (format) {
     case ImageFormat::Exr:
       spec.attribute("compression", parseExrCompression(options.exrCompression, loc));

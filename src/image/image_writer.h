@@ -46,6 +46,10 @@ struct FrameMetadata {
   int samplesPerPixel = 0;
   unsigned long long seed = 0;
   std::string version;  // flypath's version
+  // The exposure of the tone-mapped formats, in stops, and whether it was metered (auto) or
+  // fixed; EXR pixels are linear radiance and carry it for compositing.
+  double exposureStops = 0.0;
+  bool exposureMetered = false;
 };
 
 // Writes `film` to `path` in the format of its extension (image_format.h).
@@ -57,7 +61,10 @@ struct FrameMetadata {
 //   worldToNDC     (OIIO "worldtoNDC")    ndcFromWorld() below, M44f
 //   flypath:frame (int), flypath:time (double, seconds), flypath:spp (int), flypath:seed
 //   (string: the decimal seed, since OpenEXR has no 64-bit integer attribute),
-//   flypath:version (string), and Software ("flypath <version>").
+//   flypath:version (string), flypath:exposure (double, stops), flypath:exposure_mode
+//   ("auto" or "fixed"), and Software ("flypath <version>").
+// PNG keeps only text: flypath:exposure there is the stops as text ("%.17g"), beside
+// flypath:exposure_mode, flypath:seed, flypath:version and Software.
 // Imath matrices act on row vectors (p' = p M); a glm matrix acts on column vectors, and its
 // column-major storage is exactly the row-major storage of the transposed Imath matrix, so
 // the 16 numbers are written in glm's memory order.

@@ -1,5 +1,6 @@
 #include "parse/scene_loader.h"
 
+#include <cctype>
 #include <filesystem>
 #include <limits>
 
@@ -19,6 +20,23 @@ constexpr std::string_view kRenderKeys[] = {"width",      "height", "spp",      
 constexpr std::string_view kMaterialKeys[] = {"color", "roughness", "metallic", "emission"};
 constexpr std::string_view kSunKeys[] = {"type", "direction", "color", "intensity", "angle"};
 constexpr std::string_view kPointKeys[] = {"type", "position", "color", "intensity"};
+
+// render.exposure: `auto` (metered over the sequence) or a number of stops from -64 to 64.
+void readExposure(YamlDocument& doc, const YAML::Node& node, scene::RenderSettings& render) {
+  const char* const allowed =
+      "it must be auto (metered over the sequence) or a number of stops from -64 to 64";
+  if (node.IsScalar() && node.Tag() != "!" && node.Scalar() == "auto") {
+    render.autoExposure = true;
+    return;
+  }
+  if (node.IsScalar() && node.Tag() != "!" && !node.Scalar().empty() &&
+      std::isalpha(static_cast<unsigned char>(node.Scalar()[0]))) {
+    doc.error(node, "render.exposure '" + node.Scalar() + "' is not an exposure; " + allowed);
+    return;
+  }
+  if (auto v = readNumberIn(doc, node, "render.exposure", -64, 64, false, allowed))
+    render.exposure = *v;
+}
 
 void parseRender(YamlDocument& doc, const YAML::Node& node, scene::RenderSettings& render) {
   MapReader reader(doc, node, "render", kRenderKeys);
@@ -48,10 +66,7 @@ void parseRender(YamlDocument& doc, const YAML::Node& node, scene::RenderSetting
             readChoice(doc, reader.get("seed_mode"), "render.seed_mode", {"animated", "fixed"}))
       render.seedMode = *v == "fixed" ? scene::RenderSettings::SeedMode::Fixed
                                       : scene::RenderSettings::SeedMode::Animated;
-  if (reader.has("exposure"))
-    if (auto v = readNumberIn(doc, reader.get("exposure"), "render.exposure", -64, 64, false,
-                              "exposure is in stops, from -64 to 64"))
-      render.exposure = *v;
+  if (reader.has("exposure")) readExposure(doc, reader.get("exposure"), render);
 }
 
 std::optional<scene::Material> parseMaterial(YamlDocument& doc, const std::string& name,

@@ -58,6 +58,15 @@ struct RenderCancelled : std::runtime_error {
 // The --isa names Embree accepts, in the order they are documented.
 inline constexpr const char* kEmbreeIsaNames[] = {"sse4.2", "avx2", "avx512"};
 
+// What one frame may change of a Renderer's settings without building the scene again (a fast
+// metering pass at another size, samples and bounce count); unset members keep the settings'.
+struct FrameOverrides {
+  std::optional<int> width;            // pixels, 1 ... 32768
+  std::optional<int> height;           // pixels, 1 ... 32768
+  std::optional<int> samplesPerPixel;  // >= 1
+  std::optional<int> maxBounces;       // 0 ... 1024
+};
+
 // The settings a frame is rendered with: the scene's, with the options applied.
 struct ResolvedSettings {
   int width = 0;
@@ -74,5 +83,8 @@ struct ResolvedSettings {
 // samples per pixel is 0; it must be >= 1").
 ResolvedSettings resolveSettings(const scene::RenderSettings& settings,
                                  const RenderOptions& options);
+
+// `settings` with `overrides` applied, checked as resolveSettings() checks them.
+ResolvedSettings applyOverrides(const ResolvedSettings& settings, const FrameOverrides& overrides);
 
 }  // namespace flypath::render

@@ -110,8 +110,13 @@ Film Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, 
 
 void Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber,
                            Film& film) {
+  renderFrame(camera, fovYDegrees, frameNumber, film, FrameOverrides{});
+}
+
+void Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber,
+                           Film& film, const FrameOverrides& overrides) {
   Impl& impl = *impl_;
-  const ResolvedSettings& s = impl.settings;
+  const ResolvedSettings s = applyOverrides(impl.settings, overrides);
   if (frameNumber < 0)
     throw Error(SourceLoc{"render", 0, 0},
                 "the frame number is " + std::to_string(frameNumber) + "; it must be >= 0");

@@ -43,6 +43,12 @@ class Renderer {
   void renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber,
                    Film& film);
 
+  // The same with some settings changed for this frame only (FrameOverrides: size, samples,
+  // bounces), e.g. a small metering pass through the scene already built. The result is the
+  // frame a Renderer built with those settings would render.
+  void renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber, Film& film,
+                   const FrameOverrides& overrides);
+
   const ResolvedSettings& settings() const;
   // Scene build figures, and the last frame's and all frames' costs.
   RenderStats stats() const;

@@ -26,6 +26,9 @@ struct RenderSettings {
   // fixed: every frame uses the same pattern.
   enum class SeedMode { Animated, Fixed } seedMode = SeedMode::Animated;
   double exposure = 0.0;  // stops, for tone-mapped outputs (PNG, JPEG, TIFF)
+  // `exposure: auto`: one exposure for the whole sequence, metered before the first frame
+  // (app/auto_exposure.h); `exposure` is then unused.
+  bool autoExposure = false;
 };
 
 // A GGX-style specular lobe over a diffuse base.

@@ -4,6 +4,7 @@ if(FLYPATH_BUILD_TESTS)
   flypath_add_test(image_test
     SOURCES
       async_image_writer_test.cpp
+      exposure_meter_test.cpp
       image_format_test.cpp
       image_reader_test.cpp
       image_writer_test.cpp

@@ -195,6 +195,27 @@ TEST(SceneLoaderErrors, TessellationLimits) {
             "grid)");
 }
 
+TEST(SceneLoader, ExposureIsAutoOrStops) {
+  const scene::SceneDescription metered = parse("render: {exposure: auto}\n" + kPatch);
+  EXPECT_TRUE(metered.render.autoExposure);
+  const scene::SceneDescription fixed = parse("render: {exposure: 2.5}\n" + kPatch);
+  EXPECT_FALSE(fixed.render.autoExposure);
+  EXPECT_EQ(fixed.render.exposure, 2.5);
+  EXPECT_FALSE(parse(kPatch).render.autoExposure);  // default: 0 stops, fixed
+  EXPECT_EQ(parse(kPatch).render.exposure, 0.0);
+}
+
+TEST(SceneLoaderErrors, ExposureThatIsNeitherAutoNorStops) {
+  const std::string allowed =
+      "it must be auto (metered over the sequence) or a number of stops from -64 to 64";
+  EXPECT_EQ(errorOf("render: {exposure: automatic}\n" + kPatch),
+            "s.yaml:1:20: error: render.exposure 'automatic' is not an exposure; " + allowed);
+  EXPECT_EQ(errorOf("render: {exposure: 65}\n" + kPatch),
+            "s.yaml:1:20: error: render.exposure 65 is out of range; " + allowed);
+  EXPECT_EQ(errorOf("render: {exposure: [1]}\n" + kPatch),
+            "s.yaml:1:20: error: render.exposure must be a number, got a list");
+}
+
 TEST(SceneLoaderErrors, ValuesOutOfRange) {
   EXPECT_EQ(errorOf("render: {spp: 0}\n" + kPatch),
             "s.yaml:1:15: error: render.spp 0 is out of range; it must be from 1 to 65536");
