@@ -4,7 +4,7 @@
 # point light.
 description: Demo flythrough scene
 render: {width: 640, height: 360, spp: 16, max_bounces: 3, background: [0.55, 0.7, 0.95],
-         seed: 1, seed_mode: animated}
+         seed: 1, seed_mode: animated, exposure: auto}
 materials:
   grass: {color: [0.32, 0.5, 0.22], roughness: 0.9}
   sea: {color: [0.05, 0.15, 0.25], roughness: 0.15}

@@ -3,7 +3,8 @@
 # full circle (9 points). Every point of the surface lies on the sphere; the patch degenerates
 # at the poles, where flypath takes the normal's limit from inside the patch.
 description: Exact rational NURBS sphere on a ground plane
-render: {width: 640, height: 360, spp: 16, max_bounces: 4, background: [0.6, 0.7, 0.9]}
+render: {width: 640, height: 360, spp: 16, max_bounces: 4, background: [0.6, 0.7, 0.9],
+         exposure: auto}
 materials:
   clay: {color: [0.8, 0.45, 0.3], roughness: 0.5}
   ground: {color: [0.5, 0.5, 0.5], roughness: 0.9}

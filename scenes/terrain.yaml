@@ -2,7 +2,8 @@
 # a regular grid at the given heights (rows along x, heights along y). The surface
 # approximates the heights smoothly; flat parts get few triangles, hills many.
 description: Bicubic NURBS terrain
-render: {width: 640, height: 360, spp: 16, max_bounces: 4, background: [0.6, 0.7, 0.9]}
+render: {width: 640, height: 360, spp: 16, max_bounces: 4, background: [0.6, 0.7, 0.9],
+         exposure: auto}
 materials:
   grass: {color: [0.3, 0.5, 0.2], roughness: 0.9}
 lights:

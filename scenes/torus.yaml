@@ -2,7 +2,8 @@
 # rational control points, made by flypath from two radii. Tessellated adaptively: the inner
 # side, more curved, gets more triangles than the outer.
 description: Exact rational NURBS torus
-render: {width: 640, height: 360, spp: 16, max_bounces: 4, background: [0.6, 0.7, 0.9]}
+render: {width: 640, height: 360, spp: 16, max_bounces: 4, background: [0.6, 0.7, 0.9],
+         exposure: auto}
 materials:
   gold: {color: [0.95, 0.75, 0.35], metallic: 1, roughness: 0.25}
   ground: {color: [0.5, 0.5, 0.5], roughness: 0.9}

@@ -2,7 +2,8 @@
 # (r the distance from the z axis) revolved about z. The first profile point lies on the axis
 # and closes the base.
 description: Surface of revolution (a vase)
-render: {width: 640, height: 360, spp: 16, max_bounces: 4, background: [0.6, 0.7, 0.9]}
+render: {width: 640, height: 360, spp: 16, max_bounces: 4, background: [0.6, 0.7, 0.9],
+         exposure: auto}
 materials:
   glaze: {color: [0.2, 0.35, 0.7], roughness: 0.3}
   ground: {color: [0.5, 0.5, 0.5], roughness: 0.9}
