@@ -180,7 +180,9 @@ void runRender(RenderCommandOptions options) {
       std::filesystem::path(pattern.fileName(frames.empty() ? 0 : frames.front())).parent_path();
   sequence::RenderManifest manifest =
       renderManifest(options.sceneFile, options.pathFile, description, resolved, options.output,
-                     writeOptions.alpha, writeOptions.exrCompression, options.isa, FLYPATH_VERSION);
+                     writeOptions.alpha, writeOptions.exrCompression,
+                     exposure.metered ? std::string("auto") : fmt::format("{}", exposure.stops),
+                     options.isa, FLYPATH_VERSION);
   const ManifestPolicy policy = options.overwrite      ? ManifestPolicy::Replace
                                 : options.resumeAnyway ? ManifestPolicy::MixAnyway
                                                        : ManifestPolicy::Refuse;

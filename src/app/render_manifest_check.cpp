@@ -26,12 +26,6 @@ std::string extensionOf(const std::string& pattern) {
   return extension.empty() ? extension : extension.substr(1);
 }
 
-std::string shortest(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
 const char* kRefusal =
     "; render them into another folder, or pass --overwrite to render every frame again, or "
     "--resume-anyway to keep them and mix the settings";
@@ -42,7 +36,8 @@ sequence::RenderManifest renderManifest(const std::string& sceneFile, const std:
                                         const scene::SceneDescription& scene,
                                         const render::ResolvedSettings& settings,
                                         const std::string& outputPattern, bool alpha,
-                                        const std::string& exrCompression, const std::string& isa,
+                                        const std::string& exrCompression,
+                                        const std::string& exposure, const std::string& isa,
                                         const char* version) {
   sequence::RenderManifest manifest;
   manifest.version = version;
@@ -73,7 +68,7 @@ sequence::RenderManifest renderManifest(const std::string& sceneFile, const std:
   if (format == "exr")
     s.emplace_back("exr_compression", exrCompression);
   else
-    s.emplace_back("exposure", shortest(scene.render.exposure));
+    s.emplace_back("exposure", exposure);
   manifest.notes.emplace_back("embree_isa", isa.empty() ? "auto (the best the CPU has)" : isa);
   return manifest;
 }

@@ -14,14 +14,16 @@
 namespace flypath::app {
 
 // What the manifest records for a render: the contents of the scene, the path, every mesh
-// file the scene uses and its environment map; the resolved size, spp, bounces, seed and seed mode; the file
-// format and what changes its bytes (alpha, EXR compression, the exposure of tone-mapped
-// formats); and, as a note, the Embree kernels asked for (--isa).
+// file the scene uses and its environment map; the resolved size, spp, bounces, seed and seed mode;
+// the file format and what changes its bytes (alpha, EXR compression, the exposure of tone-mapped
+// formats: `exposure` as set, "auto" or the stops); and, as a note, the Embree kernels asked
+// for (--isa).
 sequence::RenderManifest renderManifest(const std::string& sceneFile, const std::string& pathFile,
                                         const scene::SceneDescription& scene,
                                         const render::ResolvedSettings& settings,
                                         const std::string& outputPattern, bool alpha,
-                                        const std::string& exrCompression, const std::string& isa,
+                                        const std::string& exrCompression,
+                                        const std::string& exposure, const std::string& isa,
                                         const char* version);
 
 enum class ManifestPolicy {

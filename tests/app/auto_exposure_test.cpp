@@ -125,7 +125,8 @@ class AutoExposure : public FlypathCli {
   }
   static std::vector<fs::path> frames(const fs::path& folder) {
     std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(folder)) files.push_back(entry.path());
+    for (const auto& entry : fs::directory_iterator(folder))
+      if (entry.path().extension() == ".png") files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     return files;
   }

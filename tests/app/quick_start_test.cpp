@@ -2,6 +2,9 @@
 // bundled ones, and its plot, preview and render commands work on them (smaller and with fewer
 // frames here), writing into folders that do not exist yet.
 
+#include <array>
+#include <cmath>
+#include <numbers>
 #include <regex>
 
 #include <gtest/gtest.h>
@@ -60,17 +63,31 @@ TEST_F(QuickStart, PlotPreviewAndRenderWorkOnThem) {
     EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
 }
 
-// What the README says of the closed path: frames 0 to 96, and frame 96 is frame 0 again.
-TEST_F(QuickStart, TheClosedPathsLastFrameIsItsFirst) {
+// What the README says of the orbit: frames 0 to 95, on the circle of radius 7 at height 3.5
+// starting on +x, and the view after frame 95 is frame 0 again (one step further round).
+TEST_F(QuickStart, TheOrbitHasEachViewOnceAndLoops) {
   const RunResult r = run({"sample", source("paths/turntable.yaml")});
   ASSERT_EQ(r.status, 0) << describe(r);
   const std::vector<std::string> rows = lines(r.out);
-  ASSERT_EQ(rows.size(), 98u);  // the header and frames 0 ... 96
-  const std::vector<std::string> first = split(rows[1], ','), last = split(rows[97], ',');
-  EXPECT_EQ(last[0], "96");
-  for (int column : {4, 5, 6})  // x, y, z
-    EXPECT_NEAR(parseNumber(last[size_t(column)]), parseNumber(first[size_t(column)]), 1e-9)
-        << kColumns[size_t(column)];
+  ASSERT_EQ(rows.size(), 97u);  // the header and frames 0 ... 95
+  EXPECT_EQ(split(rows[96], ',')[0], "95");
+  const auto position = [&](size_t row) {
+    const std::vector<std::string> cells = split(rows[row], ',');
+    return std::array<double, 3>{parseNumber(cells[4]), parseNumber(cells[5]),
+                                 parseNumber(cells[6])};
+  };
+  const auto first = position(1);
+  EXPECT_NEAR(first[0], 7.0, 1e-9);
+  EXPECT_NEAR(first[1], 0.0, 1e-9);
+  for (size_t row = 1; row < rows.size(); ++row) {
+    const auto p = position(row);
+    EXPECT_NEAR(std::hypot(p[0], p[1]), 7.0, 1e-9) << rows[row];
+    EXPECT_NEAR(p[2], 3.5, 1e-9) << rows[row];
+    // Frame k is k/96 of the way round: frame 95 is one step short of frame 0.
+    const double angle = 2.0 * std::numbers::pi * double(row - 1) / 96.0;
+    EXPECT_NEAR(p[0], 7.0 * std::cos(angle), 1e-9) << rows[row];
+    EXPECT_NEAR(p[1], 7.0 * std::sin(angle), 1e-9) << rows[row];
+  }
 }
 
 }  // namespace

@@ -300,6 +300,14 @@ TEST_F(RenderFaults, ResumeRefusesOtherSettingsAndTouchesNothing) {
   EXPECT_EQ(readFile(folder / ".flypath-manifest.json"), manifest);
   EXPECT_TRUE(fs::exists(folder / ".f_005.png.tmp-1-0"));
 
+  // The exposure of PNG frames changes their pixels: a fixed exposure, or auto.
+  const RunResult exposed = render(folder, {"--resume", "--exposure", "auto"});
+  EXPECT_EQ(exposed.status, 2) << describe(exposed);
+  EXPECT_NE(exposed.err.find("settings: exposure 0 → auto;"), std::string::npos) << exposed.err;
+  const RunResult stops = render(folder, {"--resume", "--exposure", "-1.5"});
+  EXPECT_NE(stops.err.find("settings: exposure 0 → -1.5;"), std::string::npos) << stops.err;
+  EXPECT_EQ(readFile(folder / ".flypath-manifest.json"), manifest);
+
   // An edited scene is a change too, named as such.
   writeFile(root_ / "scene.yaml", std::string(kScene) + "# edited\n");
   const RunResult edited = render(folder, {"--resume"});
