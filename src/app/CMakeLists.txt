@@ -11,6 +11,7 @@ add_library(flypath_app
   render_command.cpp
   render_manifest_check.cpp
   render_plan.cpp
+  render_video.cpp
   scene_commands.cpp
   sample_table.cpp
   signals.cpp)

@@ -17,10 +17,12 @@
 #include "app/diagnostics_output.h"
 #include "app/render_manifest_check.h"
 #include "app/render_plan.h"
+#include "app/render_video.h"
 #include "app/signals.h"
 #include "image/async_image_writer.h"
 #include "image/image_format.h"
 #include "image/image_reader.h"
+#include "image/video_writer.h"
 #include "parse/path_loader.h"
 #include "parse/scene_loader.h"
 #include "path/frame_sampler.h"
@@ -59,7 +61,22 @@ struct RenderCommandOptions {
   bool noAlpha = false;
   std::string exrCompression = "zip";
   std::optional<std::string> exposure;  // --exposure: auto or stops
+  std::optional<int> crf;               // videos
+  std::string keepFrames;               // videos: also write the frames to this folder
 };
+
+VideoRenderRequest videoRequest(const RenderCommandOptions& options) {
+  VideoRenderRequest request;
+  request.output = options.output;
+  request.keepFrames = options.keepFrames;
+  request.crf = options.crf;
+  request.resume = options.resume;
+  request.resumeAnyway = options.resumeAnyway;
+  request.overwrite = options.overwrite;
+  request.shard = !options.shard.empty();
+  request.plan = options.plan;
+  return request;
+}
 
 // A render killed outright (SIGKILL, power loss) leaves the temporary file of the frame it
 // was writing (core/atomic_file.h names it ".<frame file>.tmp-<pid>-<n>"); remove those of the
@@ -109,13 +126,23 @@ void runRender(RenderCommandOptions options) {
   const auto start = Clock::now();
   // Ctrl-C / SIGTERM from here on stop the render cleanly (app/signals.h).
   const StopSignals stopSignals;
+  // Everything that can be checked before any work is checked first. A video's frames go
+  // to ffmpeg (and, with --keep-frames, to PNG files too); a video is encoded in one run, so
+  // --resume, --resume-anyway, --shard and --plan N > 1 are refused for it (render_video.h).
+  const std::optional<image::VideoContainer> video = image::videoContainerFromPath(options.output);
+  if (video)
+    checkVideoRender(*video, videoRequest(options));
+  else
+    checkNotVideoOptions(videoRequest(options));
+  const bool writeFrames = !video || !options.keepFrames.empty();
   if (options.resumeAnyway) options.resume = true;
-  // Everything that can be checked before any work is checked first.
   // A name without a frame number is fine for a single frame (checked once the frames are
   // known, below).
-  const sequence::FramePattern pattern(options.output, SourceLoc{"--output", 0, 0},
-                                       sequence::FramePattern::Placeholder::Optional);
-  image::imageFormatFromPath(options.output);
+  const sequence::FramePattern pattern(
+      video ? keptFramesPattern(options.keepFrames) : options.output,
+      SourceLoc{video ? "--keep-frames" : "--output", 0, 0},
+      sequence::FramePattern::Placeholder::Optional);
+  image::imageFormatFromPath(pattern.pattern());
   if (options.resume && options.overwrite)
     throw Error(SourceLoc{"--resume", 0, 0}, "--resume and --overwrite exclude each other");
   image::ImageWriteOptions writeOptions;
@@ -168,6 +195,11 @@ void runRender(RenderCommandOptions options) {
   renderOptions.height = height;
   const render::ResolvedSettings resolved =
       render::resolveSettings(description.render, renderOptions);
+  image::VideoOptions videoOptions{width, height, cameraPath.fps, options.crf,
+                                   writeOptions.toneMap};
+  if (video)
+    image::validateVideoOptions(
+        *video, videoOptions, SourceLoc{options.size.empty() ? options.sceneFile : "--size", 0, 0});
 
   if (options.plan) {
     printRenderPlan(description, renderOptions, sampled, allSelected, *options.plan, options.quiet);
@@ -175,18 +207,21 @@ void runRender(RenderCommandOptions options) {
   }
 
   // Settings-safe resume: the folder's manifest must say the same settings (or the user says
-  // what to do about it) before any file is looked at or touched.
+  // what to do about it) before any file is looked at or touched. A video has no manifest (it
+  // is written whole, in one run); the frames it keeps (--keep-frames DIR) are an ordinary
+  // frame folder and get one.
   const std::filesystem::path folder =
       std::filesystem::path(pattern.fileName(frames.empty() ? 0 : frames.front())).parent_path();
   sequence::RenderManifest manifest =
-      renderManifest(options.sceneFile, options.pathFile, description, resolved, options.output,
+      renderManifest(options.sceneFile, options.pathFile, description, resolved, pattern.pattern(),
                      writeOptions.alpha, writeOptions.exrCompression,
                      exposure.metered ? std::string("auto") : fmt::format("{}", exposure.stops),
                      options.isa, FLYPATH_VERSION);
   const ManifestPolicy policy = options.overwrite      ? ManifestPolicy::Replace
                                 : options.resumeAnyway ? ManifestPolicy::MixAnyway
                                                        : ManifestPolicy::Refuse;
-  const std::vector<std::string> changes = checkManifest(folder, manifest, policy);
+  const std::vector<std::string> changes =
+      writeFrames ? checkManifest(folder, manifest, policy) : std::vector<std::string>{};
   if (!changes.empty() && policy == ManifestPolicy::MixAnyway) {
     std::string mixed;
     for (const std::string& change : changes) {
@@ -204,13 +239,17 @@ void runRender(RenderCommandOptions options) {
   int skipped = 0;
   for (int frame : frames) {
     const std::string file = pattern.fileName(frame);
-    if (!std::filesystem::exists(file) || options.overwrite) {
+    if (!writeFrames || !std::filesystem::exists(file) || options.overwrite) {
       todo.push_back(frame);
     } else if (options.resume) {
       if (image::isCompleteImage(file, width, height))
         ++skipped;
       else
         todo.push_back(frame);
+    } else if (video) {
+      throw Error(SourceLoc{file, 0, 0},
+                  "the frame file exists already; use --overwrite to render the video and its "
+                  "kept frames again, or keep the frames in another folder");
     } else {
       throw Error(SourceLoc{file, 0, 0},
                   "the frame file exists already; use --resume to keep complete frames and "
@@ -218,13 +257,16 @@ void runRender(RenderCommandOptions options) {
     }
   }
 
-  prepareOutputFolders(frameFileNames(pattern, todo), options.quiet);
-  removeStaleTemporaryFiles(pattern, todo);
+  prepareOutputFolders(
+      videoAndFrameFiles(video ? options.output : std::string(),
+                         writeFrames ? frameFileNames(pattern, todo) : std::vector<std::string>{}),
+      options.quiet);
+  if (writeFrames) removeStaleTemporaryFiles(pattern, todo);
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
   const scene::Scene scene = scene::buildScene(description);
   render::Renderer renderer(scene, renderOptions);
   // Written once the scene built: a scene that fails to build leaves the folder untouched.
-  writeManifest(folder, manifest, !changes.empty());
+  if (writeFrames) writeManifest(folder, manifest, !changes.empty());
   const render::ResolvedSettings& settings = renderer.settings();
   if (!options.quiet) {
     const render::RenderStats stats = renderer.stats();
@@ -240,6 +282,15 @@ void runRender(RenderCommandOptions options) {
   writeOptions.toneMap.exposureStops =
       todo.empty() ? exposure.stops
                    : chooseExposure(exposure, renderer, sampled, description.render, options.quiet);
+  // ffmpeg starts once the scene built and the exposure is known, writing a temporary file
+  // beside the video that is renamed into place only when every frame is encoded
+  // (image/video_writer.h). Its frames are tone-mapped as PNG frames are.
+  std::optional<image::VideoWriter> videoWriter;
+  if (video) {
+    videoOptions.toneMap = writeOptions.toneMap;
+    image::removeStaleVideoFiles(options.output);
+    videoWriter.emplace(options.output, videoOptions);
+  }
 
   image::AsyncImageWriter writer;
   const auto renderStart = Clock::now();
@@ -273,7 +324,19 @@ void runRender(RenderCommandOptions options) {
     job.metadata.version = FLYPATH_VERSION;
     job.metadata.exposureStops = writeOptions.toneMap.exposureStops;
     job.metadata.exposureMetered = exposure.metered;
-    writer.submit(std::move(job));
+    if (videoWriter) {
+      try {
+        videoWriter->addFrame(job.film);
+      } catch (const IoError&) {
+        // ffmpeg may have had the same signal (a scheduler signals every process of a job):
+        // then this is an interruption, not a failure.
+        if (!StopSignals::stopRequested()) throw;
+        abandoned = camera.frame;
+        --done;
+        break;
+      }
+    }
+    if (writeFrames) writer.submit(std::move(job));
     if (!options.quiet) {
       const double elapsed = std::chrono::duration<double>(Clock::now() - renderStart).count();
       const double eta = elapsed / double(k + 1) * double(todo.size() - k - 1);
@@ -284,6 +347,28 @@ void runRender(RenderCommandOptions options) {
     }
   }
   writer.finish();
+  if (StopSignals::stopRequested() && video) {
+    // Interrupted: ffmpeg is stopped and its temporary file removed (~VideoWriter), so
+    // nothing is left under the video's name; a video cannot be resumed, the frames kept
+    // with --keep-frames can.
+    videoWriter.reset();
+    const int signal = StopSignals::signal();
+    const std::string kept =
+        writeFrames ? fmt::format(
+                          "; {} frames kept in {} (whole; render the rest there with "
+                          "-o {} --resume, then encode them)",
+                          done, folder.empty() ? "." : folder.string(), pattern.pattern())
+                    : std::string();
+    throw Interrupted(
+        signal,
+        fmt::format("interrupted by {}: the video {} was abandoned after {} of {} frames{}, "
+                    "nothing was written under its name{}; a video is encoded in one "
+                    "run: run the same command again to write it",
+                    signalName(signal), options.output, done, todo.size(),
+                    abandoned ? fmt::format(" (frame {} abandoned)", *abandoned) : std::string(),
+                    kept));
+  }
+  if (videoWriter) videoWriter->finish();
   if (StopSignals::stopRequested()) {
     // Interrupted: what was finished is on disk, whole; say what is left and how to go on.
     const int signal = StopSignals::signal();
@@ -300,12 +385,13 @@ void runRender(RenderCommandOptions options) {
   if (!options.quiet)
     std::fprintf(stderr,
                  "rendered %zu frames (%d skipped) in %s: %.0f ms per frame, %.1f Mrays/s; "
-                 "%s in all; frames in %s\n",
+                 "%s in all; %s %s\n",
                  todo.size(), skipped, formatDuration(renderSeconds).c_str(),
                  todo.empty() ? 0.0 : 1000.0 * renderSeconds / double(todo.size()),
                  renderSeconds > 0 ? rays / renderSeconds * 1e-6 : 0.0,
-                 formatDuration(totalSeconds).c_str(),
-                 std::filesystem::path(options.output).parent_path().string().c_str());
+                 formatDuration(totalSeconds).c_str(), video ? "video" : "frames in",
+                 video ? options.output.c_str()
+                       : std::filesystem::path(options.output).parent_path().string().c_str());
   const render::RenderStats stats = renderer.stats();
   if (!options.quiet && stats.textures > 0 && stats.textureTileRequests > 0)
     std::fprintf(
@@ -325,14 +411,16 @@ void registerRenderCommand(CLI::App& app) {
       "Render the frames of a camera path through a scene with Embree and write them through\n"
       "OpenImageIO; the format follows the extension (.exr linear half float with the camera in\n"
       "the header; .png, .jpg, .tif tone-mapped sRGB). Frame numbers are those of\n"
-      "'flypath sample'.");
+      "'flypath sample'. -o flythrough.mp4|.mov|.webm writes a video through ffmpeg instead\n"
+      "(H.264 or VP9, yuv420p, at the path's fps; the frames are piped, not kept on disk).");
   command->add_option("scene", options->sceneFile, "Scene file (scenes/*.yaml)")->required();
   command->add_option("path", options->pathFile, "Camera path file (paths/*.yaml)")->required();
   command
       ->add_option("-o,--output", options->output,
                    "Frame file pattern: a run of # (zero-padded frame number) or %04d, e.g. "
                    "out/frame_####.exr; a single frame (--frames 40) may be a plain name, "
-                   "still.png. Missing folders are created")
+                   "still.png; or a video: out/flythrough.mp4, .mov, .webm. Missing folders "
+                   "are created")
       ->required();
   command->add_option("--frames", options->frames,
                       "Frames to render: numbers, ranges and steps, e.g. 0-240, 0-240x4, "
@@ -348,7 +436,7 @@ void registerRenderCommand(CLI::App& app) {
       ->check(wholeNumber(1, 1'000'000));
   command->add_flag("--resume", options->resume,
                     "Skip frames whose file is complete and readable (refused when the folder's "
-                    ".flypath-manifest.json records other settings)");
+                    ".flypath-manifest.json records other settings; not for videos)");
   command->add_flag("--resume-anyway", options->resumeAnyway,
                     "--resume even when the folder's frames were rendered with other settings");
   command
@@ -381,6 +469,13 @@ void registerRenderCommand(CLI::App& app) {
                       "scene's render.exposure");
   command->add_option("--exr-compression", options->exrCompression,
                       "EXR compression: zip (default), piz, dwaa:45, none, ...");
+  command
+      ->add_option("--crf", options->crf,
+                   "Videos: constant quality, lower is better (H.264 0-51, default 18; VP9 "
+                   "0-63, default 31)")
+      ->check(wholeNumber(0, 63));
+  command->add_option("--keep-frames", options->keepFrames,
+                      "Videos: also write the frames as DIR/frame_####.png");
   command->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
   command->callback([options] { runRender(*options); });
 }

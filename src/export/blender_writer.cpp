@@ -18,13 +18,13 @@ from mathutils import Matrix
 
 
 def main():
+    # Arguments after "--" may also belong to other scripts: only --blend FILE is ours.
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
     blend = None
-    if argv:
-        if len(argv) == 2 and argv[0] == "--blend":
-            blend = argv[1]
-        else:
+    if "--blend" in argv:
+        if argv.index("--blend") + 1 >= len(argv):
             sys.exit("usage: blender -b [file.blend] --python cams.py [-- --blend out.blend]")
+        blend = argv[argv.index("--blend") + 1]
 
     scene = bpy.context.scene
     scene.render.resolution_x = WIDTH

@@ -16,8 +16,9 @@ add_library(flypath_image
   radiance_image.cpp
   texture_cache.cpp
   image_writer.cpp
-  tone_map.cpp)
+  tone_map.cpp
+  video_writer.cpp)
 target_include_directories(flypath_image PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_image
   PUBLIC flypath_core flypath_glm Threads::Threads
-  PRIVATE PkgConfig::OpenImageIO flypath_warnings)
+  PRIVATE PkgConfig::OpenImageIO fmt::fmt flypath_warnings)
