@@ -20,6 +20,8 @@ scene="$root/scenes/demo.yaml"
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-plot.png"
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-view.html"
 "$flypath" preview "$scene" "$path" -o "$out/flythrough-sheet.png"
+"$flypath" export "$path" --scene "$scene" -o "$out/flythrough-cams.py"
+"$flypath" export "$path" --scene "$scene" -o "$out/flythrough-cams.gltf"
 echo
 echo "demo: written to $out:"
 echo "  frames/frame_0000.png ... frame_0228.png  every third frame of the flythrough (paths/waypoints.yaml)"
@@ -27,6 +29,8 @@ echo "  flythrough.csv  per-frame cameras (frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,u
 echo "  flythrough-plot.png   the path: views, speed, gaze, frustums, scene, speed and curvature charts"
 echo "  flythrough-sheet.png  contact sheet: 12 evenly spaced frames, fast preview renders"
 echo "  flythrough-view.html  the path in 3D in a browser (open it; #frame=40&view=camera looks through the camera)"
+echo "  flythrough-cams.py    the cameras for Blender (blender -b --python flythrough-cams.py)"
+echo "  flythrough-cams.gltf  the cameras as an animated glTF camera"
 if command -v ffmpeg >/dev/null 2>&1; then
   ffmpeg -loglevel error -y -framerate 8 -pattern_type glob -i "$out/frames/frame_*.png" \
     -pix_fmt yuv420p "$out/flythrough.mp4"

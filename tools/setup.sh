@@ -17,6 +17,7 @@ packages=(
   libjs-three libmeshoptimizer-dev
   libgtest-dev libbenchmark-dev libexpat1-dev
   clang-14 libclang-rt-14-dev
+  ffmpeg
 )
 
 missing=()

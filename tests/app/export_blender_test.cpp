@@ -1,0 +1,334 @@
+// The exported cameras opened by Blender itself (3.4, `blender -b --factory-startup`): the
+// .py run as a script and the .gltf imported (bpy.ops.import_scene.gltf), each followed by a
+// probe script that prints the camera's evaluated world matrix and vertical fov at several
+// frames, compared with `flypath sample`; and a Cycles render from the exported camera of a
+// scene that `flypath tessellate` wrote to OBJ, whose silhouettes must lie within 1 px of a
+// flypath frame's. Skipped, with a message, where Blender is not installed.
+
+#include <algorithm>
+
+#include <OpenImageIO/imageio.h>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.h"
+
+namespace {
+
+using namespace flypath::testing;
+
+// Prints, per frame listed after "FRAMES" in argv, the camera object's evaluated
+// world matrix (row-major), its vertical fov from view_frame, and the scene's settings.
+const char* const kProbe = R"PY(
+import math, sys
+import bpy
+scene = bpy.context.scene
+names = [o.name for o in bpy.data.objects if o.name.startswith("flypath_camera")]
+print("PROBE-CAMERAS", len(names))
+obj = bpy.data.objects["flypath_camera"]
+frames = [int(a) for a in sys.argv[sys.argv.index("FRAMES") + 1:]]
+for f in frames:
+    for subframe in (0.0, 0.5):
+        scene.frame_set(f, subframe=subframe)
+        m = obj.matrix_world
+        corners = obj.data.view_frame(scene=scene)
+        vfov = 2 * math.degrees(math.atan(max(abs(v.y) for v in corners) / -corners[0].z))
+        print("PROBE", f, subframe, " ".join(repr(m[r][c]) for r in range(4) for c in range(4)),
+              repr(vfov))
+interp = set()
+if obj.animation_data and obj.animation_data.action:
+    for curve in obj.animation_data.action.fcurves:
+        interp |= {p.interpolation for p in curve.keyframe_points}
+print("PROBE-SCENE", scene.render.resolution_x, scene.render.resolution_y, scene.render.fps,
+      repr(scene.render.fps_base), scene.frame_start, scene.frame_end, scene.camera.name,
+      ",".join(sorted(interp)))
+)PY";
+
+const char* const kImportGltf = R"PY(
+import sys
+import numpy
+# Blender 3.4's glTF importer uses numpy.bool, which Debian 12's numpy 1.24 removed.
+if not hasattr(numpy, "bool"):
+    numpy.bool = bool
+import bpy
+argv = sys.argv[sys.argv.index("--") + 1:]
+bpy.context.scene.render.fps = int(argv[1])
+bpy.context.scene.render.resolution_x = 640
+bpy.context.scene.render.resolution_y = 360
+bpy.ops.import_scene.gltf(filepath=argv[0])
+)PY";
+
+bool blenderInstalled() {
+  return std::system("command -v blender >/dev/null 2>&1") == 0;
+}
+
+struct ProbeFrame {
+  int frame;
+  double subframe;
+  double m[16];  // row-major
+  double fov;
+};
+
+struct Probe {
+  std::vector<ProbeFrame> frames;
+  std::vector<std::string> scene;  // PROBE-SCENE fields
+  int cameras = 0;
+};
+
+Probe parseProbe(const std::string& out) {
+  Probe probe;
+  for (const std::string& line : lines(out)) {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if (tag == "PROBE") {
+      ProbeFrame f;
+      words >> f.frame >> f.subframe;
+      for (double& v : f.m) words >> v;
+      words >> f.fov;
+      probe.frames.push_back(f);
+    } else if (tag == "PROBE-SCENE") {
+      for (std::string w; words >> w;) probe.scene.push_back(w);
+    } else if (tag == "PROBE-CAMERAS") {
+      words >> probe.cameras;
+    }
+  }
+  return probe;
+}
+
+class BlenderReader : public FlypathCli {
+ protected:
+  void SetUp() override {
+    if (!blenderInstalled())
+      GTEST_SKIP() << "Blender is not installed (apt-get install blender): the exported .py and "
+                      ".gltf are not checked in Blender here";
+    FlypathCli::SetUp();
+    writeFile(root_ / "probe.py", kProbe);
+  }
+
+  // Runs Blender headless (bounded: 300 s) with the given arguments, output in `out`.
+  RunResult blender(const std::string& arguments) const {
+    const fs::path out = root_ / "io" / "blender.txt";
+    const std::string command = "timeout 300 blender -b --factory-startup " + arguments + " >" +
+                                shellQuote(out.string()) + " 2>&1";
+    const int raw = std::system(command.c_str());
+    RunResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = readFile(out);
+    return r;
+  }
+
+  nlohmann::json sample(const std::string& path) const {
+    const RunResult r = run({"sample", path, "--format", "json", "-q"});
+    EXPECT_EQ(r.status, 0) << describe(r);
+    return nlohmann::json::parse(r.out);
+  }
+
+  // Blender keeps floats: the matrices agree to float rounding.
+  static void expectProbeIsSample(const Probe& probe, const nlohmann::json& sampled,
+                                  const std::vector<int>& frames) {
+    ASSERT_EQ(probe.frames.size(), 2 * frames.size());
+    for (const ProbeFrame& p : probe.frames) {
+      const nlohmann::json& s = sampled.at("frames").at(size_t(p.frame));
+      SCOPED_TRACE("frame " + std::to_string(p.frame) + " + " + std::to_string(p.subframe));
+      const glm::dvec3 position(s.at("x"), s.at("y"), s.at("z"));
+      const glm::dvec3 gaze(s.at("gx"), s.at("gy"), s.at("gz"));
+      const glm::dvec3 up(s.at("ux"), s.at("uy"), s.at("uz"));
+      const glm::dvec3 right = glm::cross(gaze, up);
+      for (int k = 0; k < 3; ++k) {
+        // Columns of Blender's matrix_world: right, up, back (-gaze), position.
+        EXPECT_NEAR(p.m[4 * k + 0], right[k], 2e-6) << "right " << k;
+        EXPECT_NEAR(p.m[4 * k + 1], up[k], 2e-6) << "up " << k;
+        EXPECT_NEAR(p.m[4 * k + 2], -gaze[k], 2e-6) << "back " << k;
+        EXPECT_NEAR(p.m[4 * k + 3], position[k], 2e-6 * std::max(1.0, std::abs(position[k])))
+            << "position " << k;
+      }
+      const double fov = s.contains("fov") ? s.at("fov").get<double>()
+                                           : sampled.at("summary").at("fov").get<double>();
+      EXPECT_NEAR(p.fov, fov, 1e-5);
+    }
+  }
+};
+
+TEST_F(BlenderReader, TheScriptMakesTheSampledCameraAndUpdatesItByName) {
+  const std::string path = examplePath("flythrough.yaml");
+  ASSERT_EQ(
+      run({"export", path, "-o", (work_ / "cams.py").string(), "--size", "640x360", "-q"}).status,
+      0);
+  const std::vector<int> frames = {0, 1, 37, 100, 144};
+  std::string frameArgs;
+  for (int f : frames) frameArgs += " " + std::to_string(f);
+  const RunResult r =
+      blender("--python " + shellQuote((work_ / "cams.py").string()) + " --python " +
+              shellQuote((root_ / "probe.py").string()) + " -- --blend " +
+              shellQuote((work_ / "out.blend").string()) + " FRAMES" + frameArgs);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Probe probe = parseProbe(r.out);
+  expectProbeIsSample(probe, sample(path), frames);
+  EXPECT_EQ(probe.scene, (std::vector<std::string>{"640", "360", "24", "1.0", "0", "144",
+                                                   "flypath_camera", "CONSTANT"}));
+  EXPECT_EQ(probe.cameras, 1);
+  ASSERT_TRUE(fs::exists(work_ / "out.blend")) << r.out;
+
+  // Run into the saved file with another path's cameras: the same camera, new keys.
+  const std::string orbit = examplePath("orbit.yaml");
+  ASSERT_EQ(run({"export", orbit, "-o", (work_ / "orbit.py").string(), "-q"}).status, 0);
+  const RunResult again =
+      blender(shellQuote((work_ / "out.blend").string()) + " --python " +
+              shellQuote((work_ / "orbit.py").string()) + " --python " +
+              shellQuote((root_ / "probe.py").string()) + " -- FRAMES 0 96 192");
+  ASSERT_EQ(again.status, 0) << again.out;
+  const Probe updated = parseProbe(again.out);
+  EXPECT_EQ(updated.cameras, 1) << again.out;
+  expectProbeIsSample(updated, sample(orbit), {0, 96, 192});
+  EXPECT_EQ(updated.scene.at(4), "0");
+  EXPECT_EQ(updated.scene.at(5), "192");
+}
+
+TEST_F(BlenderReader, TheImportedGltfIsTheSampledCamera) {
+  const std::string path = examplePath("flythrough.yaml");
+  ASSERT_EQ(
+      run({"export", path, "-o", (work_ / "cams.gltf").string(), "--size", "640x360", "-q"}).status,
+      0);
+  writeFile(root_ / "import.py", kImportGltf);
+  const RunResult r =
+      blender("--python " + shellQuote((root_ / "import.py").string()) + " --python " +
+              shellQuote((root_ / "probe.py").string()) + " -- " +
+              shellQuote((work_ / "cams.gltf").string()) + " 24 FRAMES 0 1 37 100 144");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Probe probe = parseProbe(r.out);
+  ASSERT_FALSE(probe.frames.empty()) << r.out;
+  expectProbeIsSample(probe, sample(path), {0, 1, 37, 100, 144});
+}
+
+// A scene of primitives, emissive on black with no bounces, so a flypath pixel's value is its
+// coverage; Blender renders the tessellated OBJ with a transparent film, alpha = coverage.
+const char* const kPrimitives =
+    R"(render: {width: 160, height: 90, spp: 16, max_bounces: 0, background: [0, 0, 0]}
+materials:
+  glow: {color: [0, 0, 0], emission: [1, 1, 1]}
+objects:
+  - {type: sphere, center: [0, 0, 1], radius: 1, material: glow, tessellation: {tolerance: 0.0005}}
+  - {type: nurbs_torus, center: [2.6, 1.2, 0.5], major_radius: 0.9, minor_radius: 0.3,
+     material: glow, tessellation: {tolerance: 0.0005}}
+  - {type: nurbs_sphere, center: [-2.4, 1.6, 0.7], radius: 0.7, material: glow,
+     tessellation: {tolerance: 0.0005}}
+)";
+
+const char* const kPrimitivesPath = R"(fps: 24
+frames: 25
+curve:
+  type: bezier
+  points: [[-2.5, -6.5, 2.2], [1, -7.5, 3.5], [5, -4.5, 1.8]]
+camera: {look: {at: [0.2, 0.8, 0.8]}, fov: 45, roll: 8}
+)";
+
+const char* const kCycles = R"PY(
+import sys
+import bpy
+argv = sys.argv[sys.argv.index("--") + 1:]
+obj_file, out_pattern, frames = argv[0], argv[1], [int(f) for f in argv[2:]]
+for name in ("Cube", "Light"):
+    if name in bpy.data.objects:
+        bpy.data.objects.remove(bpy.data.objects[name])
+# flypath's OBJ is in flypath's z-up world: import it as it is.
+bpy.ops.wm.obj_import(filepath=obj_file, forward_axis="Y", up_axis="Z")
+scene = bpy.context.scene
+scene.render.engine = "CYCLES"
+scene.cycles.device = "CPU"
+scene.cycles.samples = 16
+scene.cycles.use_denoising = False
+scene.cycles.pixel_filter_type = "BOX"
+scene.cycles.filter_width = 1.0
+scene.cycles.max_bounces = 0
+scene.render.film_transparent = True
+scene.render.threads_mode = "FIXED"
+scene.render.threads = 2
+scene.render.image_settings.file_format = "PNG"
+scene.render.image_settings.color_mode = "RGBA"
+for f in frames:
+    scene.frame_set(f)
+    scene.render.filepath = out_pattern % f
+    bpy.ops.render.render(write_still=True)
+    print("RENDERED", f)
+)PY";
+
+// The pixels whose value is above one half.
+std::vector<bool> mask(const fs::path& file, int channel, int& width, int& height) {
+  auto in = OIIO::ImageInput::open(file.string());
+  EXPECT_TRUE(in) << file;
+  if (!in) return {};
+  const OIIO::ImageSpec& spec = in->spec();
+  width = spec.width;
+  height = spec.height;
+  std::vector<float> pixels(size_t(width) * height * spec.nchannels);
+  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+  std::vector<bool> inside(size_t(width) * height);
+  for (size_t i = 0; i < inside.size(); ++i)
+    inside[i] =
+        pixels[i * spec.nchannels + size_t(channel < 0 ? spec.nchannels - 1 : channel)] > 0.5f;
+  return inside;
+}
+
+// Pixels of `a` with no pixel of `b` within `radius` (8-neighbourhood, Chebyshev distance).
+int farFrom(const std::vector<bool>& a, const std::vector<bool>& b, int w, int h, int radius) {
+  int count = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!a[size_t(y) * w + x]) continue;
+      bool near = false;
+      for (int dy = -radius; dy <= radius && !near; ++dy)
+        for (int dx = -radius; dx <= radius && !near; ++dx) {
+          const int u = x + dx, v = y + dy;
+          near = u >= 0 && v >= 0 && u < w && v < h && b[size_t(v) * w + u];
+        }
+      count += near ? 0 : 1;
+    }
+  return count;
+}
+
+TEST_F(BlenderReader, CyclesSilhouettesFromTheExportedCameraMatchAFlypathFrame) {
+  writeFile(root_ / "scene.yaml", kPrimitives);
+  writeFile(root_ / "path.yaml", kPrimitivesPath);
+  writeFile(root_ / "cycles.py", kCycles);
+  const std::string scene = (root_ / "scene.yaml").string(), path = (root_ / "path.yaml").string();
+  RunResult r = run({"tessellate", scene, "-o", (root_ / "scene.obj").string(), "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  r = run({"export", path, "-o", (root_ / "cams.py").string(), "--scene", scene, "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  fs::create_directories(work_ / "flypath");
+  r = run({"render", scene, path, "-o", (work_ / "flypath/frame_####.exr").string(), "--frames",
+           "0,24", "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  // Blender: the camera script first, then the OBJ and the render.
+  r = blender("--python " + shellQuote((root_ / "cams.py").string()) + " --python " +
+              shellQuote((root_ / "cycles.py").string()) + " -- " +
+              shellQuote((root_ / "scene.obj").string()) + " " +
+              shellQuote((work_ / "blender_%04d.png").string()) + " 0 24");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const std::string frame : {"0000", "0024"}) {
+    SCOPED_TRACE("frame " + frame);
+    int w = 0, h = 0, bw = 0, bh = 0;
+    const std::vector<bool> ours = mask(work_ / ("flypath/frame_" + frame + ".exr"), 0, w, h);
+    const std::vector<bool> theirs = mask(work_ / ("blender_" + frame + ".png"), -1, bw, bh);
+    ASSERT_EQ(w, 160);
+    ASSERT_EQ(h, 90);
+    ASSERT_EQ(bw, w);
+    ASSERT_EQ(bh, h);
+    const long oursArea = std::count(ours.begin(), ours.end(), true);
+    const long theirsArea = std::count(theirs.begin(), theirs.end(), true);
+    // Not a vacuous comparison: the objects cover a good part of the frame, not all of it.
+    EXPECT_GT(oursArea, w * h / 16);
+    EXPECT_LT(oursArea, w * h / 2);
+    // Every silhouette pixel of one image lies within 1 px of the other's.
+    EXPECT_EQ(farFrom(ours, theirs, w, h, 1), 0) << oursArea << " vs " << theirsArea;
+    EXPECT_EQ(farFrom(theirs, ours, w, h, 1), 0) << oursArea << " vs " << theirsArea;
+    int differing = 0;
+    for (size_t i = 0; i < ours.size(); ++i) differing += ours[i] != theirs[i];
+    std::printf("frame %s: %ld px inside (flypath), %ld (Cycles), %d differ (edge pixels)\n",
+                frame.c_str(), oursArea, theirsArea, differing);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,263 @@
+// End-to-end tests of `flypath export`: every format, read back by the independent readers of
+// tests/export/exported_cameras.h, gives the cameras of `flypath sample` (to 1e-9; glTF's
+// float32 samplers to float rounding, its rest pose to 1e-9), for a z-up velocity path, a
+// look-at orbit and a y-up path with roll; the transforms' file paths are the files `flypath
+// render` writes; bad input is refused with the house errors and nothing written.
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.h"
+#include "export/exported_cameras.h"
+
+namespace {
+
+using namespace flypath::testing;
+
+// A y-up path with roll and a different fps.
+const char* const kYUpPath = R"(fps: 30
+frames: 31
+curve:
+  type: bezier
+  points: [[0, 1, 5], [4, 2, 3], [8, 1.5, -2]]
+camera: {up: [0, 1, 0], roll: 12, fov: 35}
+)";
+
+struct SampleCamera {
+  int frame;
+  glm::dvec3 position, gaze, up;
+  double fov;
+};
+
+class ExportCommand : public FlypathCli {
+ protected:
+  void SetUp() override {
+    FlypathCli::SetUp();
+    writeFile(root_ / "yup.yaml", kYUpPath);
+  }
+
+  std::vector<SampleCamera> sample(const std::string& path) const {
+    const RunResult r = run({"sample", path, "--format", "json", "-q"});
+    EXPECT_EQ(r.status, 0) << describe(r);
+    const nlohmann::json json = nlohmann::json::parse(r.out);
+    std::vector<SampleCamera> cameras;
+    for (const nlohmann::json& f : json.at("frames")) {
+      const double fov = f.contains("fov") ? f.at("fov").get<double>()
+                                           : json.at("summary").at("fov").get<double>();
+      cameras.push_back({f.at("frame"),
+                         {f.at("x"), f.at("y"), f.at("z")},
+                         {f.at("gx"), f.at("gy"), f.at("gz")},
+                         {f.at("ux"), f.at("uy"), f.at("uz")},
+                         fov});
+    }
+    return cameras;
+  }
+
+  std::string exportText(const std::string& path, const std::string& file,
+                         std::vector<std::string> extra = {}) const {
+    std::vector<std::string> args = {"export", path, "-o", (work_ / file).string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = run(args);
+    EXPECT_EQ(r.status, 0) << describe(r);
+    EXPECT_EQ(r.err, "");
+    return readFile(work_ / file);
+  }
+
+  // Every read camera is the sampled one: position, gaze (-z), up (y), right = gaze x up,
+  // orthonormal and right-handed, fov.
+  static void expectSampled(const std::vector<ReadCamera>& read,
+                            const std::vector<SampleCamera>& sampled, double tolerance,
+                            const std::string& what) {
+    ASSERT_FALSE(read.empty()) << what;
+    for (const ReadCamera& camera : read) {
+      ASSERT_GE(camera.frame, 0) << what;
+      ASSERT_LT(camera.frame, int(sampled.size())) << what;
+      const SampleCamera& s = sampled[size_t(camera.frame)];
+      const glm::dmat4& m = camera.worldFromCamera;
+      const glm::dvec3 right(m[0]), up(m[1]), back(m[2]), position(m[3]);
+      SCOPED_TRACE(what + ", frame " + std::to_string(camera.frame));
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(position[k], s.position[k], tolerance * std::max(1.0, std::abs(s.position[k])));
+        EXPECT_NEAR(-back[k], s.gaze[k], tolerance);
+        EXPECT_NEAR(up[k], s.up[k], tolerance);
+        EXPECT_NEAR(right[k], glm::cross(s.gaze, s.up)[k], tolerance);
+      }
+      EXPECT_NEAR(glm::dot(right, up), 0.0, tolerance);
+      EXPECT_NEAR(glm::dot(up, back), 0.0, tolerance);
+      EXPECT_NEAR(glm::dot(back, right), 0.0, tolerance);
+      EXPECT_NEAR(glm::length(right), 1.0, tolerance);
+      EXPECT_NEAR(glm::length(up), 1.0, tolerance);
+      EXPECT_NEAR(glm::dot(glm::cross(right, up), back), 1.0, tolerance);
+      EXPECT_NEAR(camera.fovYDegrees, s.fov, 1e-9);
+    }
+  }
+
+  std::vector<std::string> paths() const {
+    return {examplePath("flythrough.yaml"), examplePath("orbit.yaml"),
+            (root_ / "yup.yaml").string()};
+  }
+};
+
+int frameOfName(const std::string& name) {
+  return std::stoi(name.substr(name.find_last_of('_') + 1));
+}
+
+TEST_F(ExportCommand, BlenderScriptGivesTheSampledCameras) {
+  for (const std::string& path : paths()) {
+    const std::vector<ReadCamera> read = readBlenderScript(exportText(path, "cams.py"));
+    const std::vector<SampleCamera> sampled = sample(path);
+    EXPECT_EQ(read.size(), sampled.size());
+    expectSampled(read, sampled, 1e-9, "blender " + path);
+  }
+}
+
+TEST_F(ExportCommand, NukeChanGivesTheSampledCameras) {
+  for (const std::string& path : paths()) {
+    const std::vector<ReadCamera> read = readNukeChan(exportText(path, "cams.chan"));
+    const std::vector<SampleCamera> sampled = sample(path);
+    EXPECT_EQ(read.size(), sampled.size());
+    expectSampled(read, sampled, 1e-9, "chan " + path);
+  }
+}
+
+TEST_F(ExportCommand, NerfstudioCameraPathGivesTheSampledCameras) {
+  for (const std::string& path : paths()) {
+    const std::string text = exportText(path, "camera_path.json", {"--size", "320x240"});
+    expectSampled(readNerfstudioCameraPath(text), sample(path), 1e-9, "nerfstudio " + path);
+    const nlohmann::json file = nlohmann::json::parse(text);
+    EXPECT_EQ(file.at("render_width"), 320);
+    EXPECT_EQ(file.at("render_height"), 240);
+    EXPECT_DOUBLE_EQ(file.at("camera_path").at(0).at("aspect").get<double>(), 320.0 / 240.0);
+  }
+}
+
+TEST_F(ExportCommand, ColmapModelGivesTheSampledCameras) {
+  for (const std::string& path : paths()) {
+    exportText(path, "sparse/", {"--frames", "0-20x5"});
+    std::vector<std::string> names;
+    const std::vector<ReadCamera> read =
+        readColmapModel(readFile(work_ / "sparse/cameras.txt"),
+                        readFile(work_ / "sparse/images.txt"), frameOfName, &names);
+    ASSERT_EQ(read.size(), 5u);
+    EXPECT_EQ(names.front(), "frames/frame_0000.png");
+    EXPECT_EQ(names.back(), "frames/frame_0020.png");
+    expectSampled(read, sample(path), 1e-9, "colmap " + path);
+    EXPECT_TRUE(fs::exists(work_ / "sparse/points3D.txt"));
+    fs::remove_all(work_ / "sparse");
+  }
+}
+
+TEST_F(ExportCommand, GltfGivesTheSampledCamerasToFloatPrecisionAndItsRestPoseExactly) {
+  const std::vector<std::pair<std::string, bool>> cases = {{examplePath("flythrough.yaml"), true},
+                                                           {examplePath("orbit.yaml"), true},
+                                                           {(root_ / "yup.yaml").string(), false}};
+  for (const auto& [path, zUp] : cases) {
+    const std::vector<SampleCamera> sampled = sample(path);
+    const std::string text = exportText(path, "cams.gltf");
+    const nlohmann::json gltf = nlohmann::json::parse(text);
+    const double fps = zUp ? 24.0 : 30.0;
+    const std::vector<ReadCamera> read = readGltf(text, fps, zUp);
+    EXPECT_EQ(read.size(), sampled.size());
+    expectSampled(read, sampled, 2e-6, "gltf " + path);
+    // The samplers hold the nearest floats of the exact values.
+    for (const ReadCamera& camera : read) {
+      const glm::dvec3 p = sampled[size_t(camera.frame)].position;
+      const std::vector<float> expected =
+          zUp ? std::vector<float>{float(p.x), float(p.z), float(-p.y)}
+              : std::vector<float>{float(p.x), float(p.y), float(p.z)};
+      EXPECT_EQ(camera.gltfTranslation, expected) << "frame " << camera.frame;
+    }
+    // The node's rest pose (JSON doubles) is frame 0 to 1e-9.
+    const nlohmann::json& node = gltf.at("nodes").at(0);
+    const std::vector<double> t = node.at("translation"), q = node.at("rotation");
+    ReadCamera rest;
+    const glm::dmat3 worldFromGltf =
+        zUp ? glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, 0, 1), glm::dvec3(0, -1, 0))
+            : glm::dmat3(1.0);
+    rest.worldFromCamera =
+        glm::dmat4(worldFromGltf * glm::mat3_cast(glm::dquat(q[3], q[0], q[1], q[2])));
+    rest.worldFromCamera[3] = glm::dvec4(worldFromGltf * glm::dvec3(t[0], t[1], t[2]), 1.0);
+    rest.fovYDegrees =
+        toDegrees(gltf.at("cameras").at(0).at("perspective").at("yfov").get<double>());
+    expectSampled({rest}, sampled, 1e-9, "gltf rest pose " + path);
+  }
+}
+
+TEST_F(ExportCommand, TransformsFilePathsAreTheFramesRenderWrites) {
+  const char* const scene = R"(render: {width: 32, height: 18, spp: 1, max_bounces: 0}
+objects:
+  - {type: sphere, center: [0, 0, 1], radius: 1}
+)";
+  writeFile(root_ / "scene.yaml", scene);
+  const std::string path = examplePath("orbit.yaml");
+  const std::string text = exportText(path, "transforms.json",
+                                      {"--scene", (root_ / "scene.yaml").string(), "--frames",
+                                       "0-40x20", "--frames-pattern", "out/frame_####.png"});
+  std::vector<std::string> files;
+  const std::vector<ReadCamera> read = readTransformsJson(text, &files);
+  expectSampled(read, sample(path), 1e-9, "transforms");
+  ASSERT_EQ(files, (std::vector<std::string>{"out/frame_0000.png", "out/frame_0020.png",
+                                             "out/frame_0040.png"}));
+  const nlohmann::json file = nlohmann::json::parse(text);
+  EXPECT_EQ(file.at("w"), 32);
+  EXPECT_EQ(file.at("h"), 18);
+  // The render of the same frames into the export's folder writes exactly those files.
+  fs::create_directories(work_ / "out");
+  const RunResult r = run({"render", (root_ / "scene.yaml").string(), path, "-o",
+                           (work_ / "out/frame_####.png").string(), "--frames", "0-40x20", "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  for (const std::string& f : files) EXPECT_TRUE(fs::exists(work_ / f)) << f;
+}
+
+TEST_F(ExportCommand, FormatFollowsTheNameOrIsAsked) {
+  exportText(examplePath("orbit.yaml"), "anything.txt", {"--format", "chan"});
+  EXPECT_EQ(readNukeChan(readFile(work_ / "anything.txt")).size(), 193u);
+}
+
+TEST_F(ExportCommand, BadInputIsRefusedAndNothingIsWritten) {
+  const std::string path = examplePath("orbit.yaml");
+  struct Case {
+    std::vector<std::string> args;
+    int status;
+    std::string error;
+  };
+  writeFile(work_ / "file", "x");
+  const std::vector<Case> cases = {
+      {{"-o", (work_ / "cams.py").string(), "--format", "maya"},
+       2,
+       "--format: error: unknown export format 'maya'; the formats are blender, gltf, chan, "
+       "nerfstudio, transforms, colmap\n"},
+      {{"-o", (work_ / "cams.json").string()},
+       2,
+       "--output: error: cannot tell the export format from '" + (work_ / "cams.json").string() +
+           "'; give --format (blender, gltf, chan, nerfstudio, transforms, colmap), or name the "
+           "file *.py, *.gltf, *.chan, camera_path.json or transforms.json, or a folder ending "
+           "in '/'\n"},
+      {{"-o", (work_ / "cams.py").string(), "--frames", "0-500"},
+       2,
+       "--frames: error: frame 500 in '0-500' is outside the path's frames 0-192\n"},
+      {{"-o", (work_ / "transforms.json").string(), "--frames-pattern", "out/frame.png"},
+       2,
+       "--frames-pattern: error: the output pattern 'out/frame.png' has no frame number "
+       "placeholder; use #### or %04d\n"},
+      {{"-o", (work_ / "cams.py").string(), "--size", "0x10"},
+       2,
+       "--size: error: '0x10' is not a size; give WIDTHxHEIGHT, e.g. 1280x720, each from 1 to "
+       "16384\n"},
+      {{"-o", (work_ / "file/cams.py").string()}, 1, ""},
+      {{"-o", (work_ / "file/sparse/").string()}, 1, ""},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"export", path};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const RunResult r = run(args);
+    EXPECT_EQ(r.status, c.status) << describe(r);
+    if (!c.error.empty()) {
+      EXPECT_EQ(r.err, c.error);
+    }
+    EXPECT_NE(r.err.find("error: "), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(workFiles(), (std::set<std::string>{"file"})) << c.args[1];
+  }
+}
+
+}  // namespace
