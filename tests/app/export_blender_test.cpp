@@ -127,8 +127,10 @@ class BlenderReader : public FlypathCli {
 
   // Blender keeps floats: the matrices agree to float rounding.
   static void expectProbeIsSample(const Probe& probe, const nlohmann::json& sampled,
-                                  const std::vector<int>& frames) {
-    ASSERT_EQ(probe.frames.size(), 2 * frames.size());
+                                  size_t expectedFrames = 0) {
+    if (expectedFrames) {
+      ASSERT_EQ(probe.frames.size(), expectedFrames);
+    }
     for (const ProbeFrame& p : probe.frames) {
       const nlohmann::json& s = sampled.at("frames").at(size_t(p.frame));
       SCOPED_TRACE("frame " + std::to_string(p.frame) + " + " + std::to_string(p.subframe));
@@ -165,7 +167,7 @@ TEST_F(BlenderReader, TheScriptMakesTheSampledCameraAndUpdatesItByName) {
               shellQuote((work_ / "out.blend").string()) + " FRAMES" + frameArgs);
   ASSERT_EQ(r.status, 0) << r.out;
   const Probe probe = parseProbe(r.out);
-  expectProbeIsSample(probe, sample(path), frames);
+  expectProbeIsSample(probe, sample(path), 2 * frames.size());
   EXPECT_EQ(probe.scene, (std::vector<std::string>{"640", "360", "24", "1.0", "0", "144",
                                                    "flypath_camera", "CONSTANT"}));
   EXPECT_EQ(probe.cameras, 1);
@@ -181,7 +183,7 @@ TEST_F(BlenderReader, TheScriptMakesTheSampledCameraAndUpdatesItByName) {
   ASSERT_EQ(again.status, 0) << again.out;
   const Probe updated = parseProbe(again.out);
   EXPECT_EQ(updated.cameras, 1) << again.out;
-  expectProbeIsSample(updated, sample(orbit), {0, 96, 192});
+  expectProbeIsSample(updated, sample(orbit), 6);
   EXPECT_EQ(updated.scene.at(4), "0");
   EXPECT_EQ(updated.scene.at(5), "192");
 }
@@ -199,7 +201,45 @@ TEST_F(BlenderReader, TheImportedGltfIsTheSampledCamera) {
   ASSERT_EQ(r.status, 0) << r.out;
   const Probe probe = parseProbe(r.out);
   ASSERT_FALSE(probe.frames.empty()) << r.out;
-  expectProbeIsSample(probe, sample(path), {0, 1, 37, 100, 144});
+  expectProbeIsSample(probe, sample(path), 10);
+}
+
+// Blender's bundled Nuke .chan importer (io_anim_nuke_chan) reads the rotations in the order
+// it is given, with Blender's Euler semantics ('ZXY': z applied first, R = Ry Rx Rz, as
+// Nuke's default); z_up off, since the file holds flypath's world as it is.
+const char* const kImportChan = R"PY(
+import sys
+import bpy
+argv = sys.argv[sys.argv.index("--") + 1:]
+scene = bpy.context.scene
+scene.render.resolution_x = 640
+scene.render.resolution_y = 360
+bpy.ops.preferences.addon_enable(module="io_anim_nuke_chan")
+data = bpy.data.cameras.new("flypath_camera")
+obj = bpy.data.objects.new("flypath_camera", data)
+scene.collection.objects.link(obj)
+obj.rotation_mode = "QUATERNION"
+bpy.context.view_layer.objects.active = obj
+result = bpy.ops.import_scene.import_chan(filepath=argv[0], rotation_order="ZXY", z_up=False,
+                                          sensor_width=32.0, sensor_height=18.0)
+print("IMPORTED", result)
+)PY";
+
+TEST_F(BlenderReader, BlendersChanImporterReadsTheSampledCameraInZxyOrder) {
+  const std::string path = examplePath("flythrough.yaml");
+  ASSERT_EQ(run({"export", path, "-o", (work_ / "cams.chan").string(), "-q"}).status, 0);
+  writeFile(root_ / "chan.py", kImportChan);
+  const RunResult r =
+      blender("--python " + shellQuote((root_ / "chan.py").string()) + " --python " +
+              shellQuote((root_ / "probe.py").string()) + " -- " +
+              shellQuote((work_ / "cams.chan").string()) + " FRAMES 0 1 37 100 144");
+  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_NE(r.out.find("IMPORTED {'FINISHED'}"), std::string::npos) << r.out;
+  Probe probe = parseProbe(r.out);
+  // Keys at whole frames (the importer's keys are Bezier: half frames are not compared).
+  std::erase_if(probe.frames, [](const ProbeFrame& f) { return f.subframe != 0.0; });
+  ASSERT_EQ(probe.frames.size(), 5u) << r.out;
+  expectProbeIsSample(probe, sample(path));
 }
 
 // A scene of primitives, emissive on black with no bounces, so a flypath pixel's value is its
