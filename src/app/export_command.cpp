@@ -53,15 +53,19 @@ const exporting::ExportFormat& chooseFormat(const ExportCommandOptions& options)
   return *format;
 }
 
+// Where one file of an export goes: the output itself, or a file in the output folder.
+std::string outputPath(const exporting::ExportedFile& file, const std::string& output,
+                       bool folder) {
+  return folder ? (std::filesystem::path(output) / file.name).string() : output;
+}
+
 // Writes the files of an export, each whole or not at all: every file is complete in its
 // temporary before the first is renamed into place.
 void writeExportedFiles(const exporting::ExportedFiles& files, const std::string& output,
                         bool folder) {
   std::vector<std::unique_ptr<AtomicFile>> outputs;
   for (const exporting::ExportedFile& file : files) {
-    const std::string target =
-        folder ? (std::filesystem::path(output) / file.name).string() : output;
-    outputs.push_back(std::make_unique<AtomicFile>(target, true));
+    outputs.push_back(std::make_unique<AtomicFile>(outputPath(file, output, folder), true));
     outputs.back()->stream() << file.text;
   }
   for (auto& out : outputs) out->commit();
@@ -99,13 +103,13 @@ void runExport(const ExportCommandOptions& options) {
   cameras.sourceName = std::filesystem::path(options.pathFile).filename().string();
   const exporting::ExportedFiles files = format.write(cameras);
 
-  if (format.folder) {
-    std::error_code ec;
-    std::filesystem::create_directories(options.output, ec);
-    if (ec)
-      throw IoError(SourceLoc{options.output, 0, 0},
-                    "cannot create the output folder: " + ec.message());
-  }
+  // The output folder (for colmap the folder itself) is created and must take files; bad
+  // input above creates none.
+  std::vector<std::string> outputs;
+  for (const exporting::ExportedFile& file : files)
+    outputs.push_back(outputPath(file, options.output, format.folder));
+  prepareOutputFolders(outputs, options.quiet);
+
   writeExportedFiles(files, options.output, format.folder);
   if (!options.quiet)
     std::fprintf(stderr, "wrote %zu cameras (frames %d-%d, %dx%d, %g fps) as %s to %s\n",

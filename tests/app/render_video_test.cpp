@@ -90,10 +90,11 @@ TEST_F(RenderVideo, FfprobeFindsEveryFrameTheSizeAndTheRate) {
   EXPECT_EQ(workFiles(), (std::set<std::string>{"fly.mp4", "fly.mov", "fly.webm"}));
 }
 
+// Also: the missing folders of the video are created (mkdir -p).
 TEST_F(RenderVideo, FramesSizeAndCrfAreTheUsers) {
   if (!onPath("ffmpeg") || !onPath("ffprobe"))
     GTEST_SKIP() << "ffmpeg/ffprobe not installed (apt-get install ffmpeg): video output untested";
-  ASSERT_EQ(run(renderArgs((work_ / "a.mp4").string(),
+  ASSERT_EQ(run(renderArgs((work_ / "new/folder/a.mp4").string(),
                            {"--frames", "1-5x2", "--size", "32x20", "--crf", "0"}))
                 .status,
             0);
@@ -101,12 +102,12 @@ TEST_F(RenderVideo, FramesSizeAndCrfAreTheUsers) {
                            {"--frames", "1-5x2", "--size", "32x20", "--crf", "51"}))
                 .status,
             0);
-  const nlohmann::json stream = probe(work_ / "a.mp4");
+  const nlohmann::json stream = probe(work_ / "new/folder/a.mp4");
   EXPECT_EQ(stream.at("nb_read_frames"), "3");
   EXPECT_EQ(stream.at("width"), 32);
   EXPECT_EQ(stream.at("height"), 20);
   // Lossless is larger than the coarsest quality.
-  EXPECT_GT(fs::file_size(work_ / "a.mp4"), fs::file_size(work_ / "b.mp4"));
+  EXPECT_GT(fs::file_size(work_ / "new/folder/a.mp4"), fs::file_size(work_ / "b.mp4"));
 }
 
 TEST_F(RenderVideo, KeptFramesAreThePngFramesOfARender) {
