@@ -1,7 +1,17 @@
 // End-to-end tests of `flypath render -o flythrough.mp4|.mov|.webm`: ffprobe (the real
 // reader) finds the frames, size and rate; nothing but the video is left on disk unless
 // --keep-frames, whose PNGs are the frames a PNG render writes; without ffmpeg, or with
-// --resume, the render is refused before any work.
+// --resume, --shard or --plan N, the render is refused before any work; SIGINT / SIGTERM (to
+// flypath alone, to its process group as Ctrl-C does, or to ffmpeg too as a scheduler does)
+// abandon the video, leaving nothing under its name and no ffmpeg running; after SIGKILL the
+// next run removes what the killed one left.
+
+#include <chrono>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -58,6 +68,64 @@ class RenderVideo : public FlypathCli {
         shellQuote(video.string()) + " >" + shellQuote(out.string());
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     return nlohmann::json::parse(readFile(out)).at("streams").at(0);
+  }
+  // Starts flypath without waiting, as the leader of its own process group (stdout and stderr
+  // to io/bg.out, io/bg.err); returns its pid.
+  pid_t start(const std::vector<std::string>& arguments) const {
+    const std::string out = (root_ / "io" / "bg.out").string();
+    const std::string err = (root_ / "io" / "bg.err").string();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::setpgid(0, 0);
+      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      std::vector<char*> argv;
+      std::string binary = FLYPATH_BINARY;
+      argv.push_back(binary.data());
+      std::vector<std::string> copy = arguments;
+      for (std::string& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(binary.c_str(), argv.data());
+      ::_exit(127);
+    }
+    return pid;
+  }
+  static int waitStatus(pid_t pid) {
+    int raw = 0;
+    ::waitpid(pid, &raw, 0);
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : (WIFSIGNALED(raw) ? 1000 + WTERMSIG(raw) : -1);
+  }
+  // The pids of the ffmpeg processes writing into this test's folder (from /proc).
+  std::vector<pid_t> ffmpegsOfThisTest() const {
+    std::vector<pid_t> pids;
+    for (const auto& entry : fs::directory_iterator("/proc")) {
+      const std::string name = entry.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      std::string cmdline = readFile(entry.path() / "cmdline");
+      std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+      if (cmdline.find("ffmpeg") != std::string::npos &&
+          cmdline.find(work_.string()) != std::string::npos)
+        pids.push_back(pid_t(std::stoi(name)));
+    }
+    return pids;
+  }
+  // Waits (up to 60 s) until ffmpeg is encoding into the folder: its temporary file exists.
+  void waitForEncoding() const {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (!ffmpegsOfThisTest().empty()) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  }
+  // Every file in the folder, hidden ones included.
+  std::set<std::string> allWorkFiles() const {
+    std::set<std::string> names;
+    for (const auto& entry : fs::recursive_directory_iterator(work_))
+      names.insert(fs::relative(entry.path(), work_).string());
+    return names;
   }
   // Runs flypath with PATH set to `pathValue`.
   RunResult runWithPath(const std::string& pathValue, const std::vector<std::string>& args) const {
@@ -143,12 +211,22 @@ TEST_F(RenderVideo, ResumeShardOddSizesAndStrayOptionsAreRefused) {
   };
   const std::vector<Case> cases = {
       {renderArgs(video, {"--resume"}),
-       "--resume: error: --resume does not apply to videos: a video is encoded in one run; "
-       "render frames (-o out/frame_####.png --resume), then encode them, to resume a long "
-       "render\n"},
+       "--resume: error: --resume does not apply to videos: a video is encoded in one run and "
+       "has no frames on disk to resume; render frames (-o out/frame_####.png --resume), then "
+       "encode them, to resume a long render\n"},
+      {renderArgs(video, {"--resume-anyway"}),
+       "--resume-anyway: error: --resume-anyway does not apply to videos: a video is encoded in "
+       "one run and has no frames on disk to resume; render frames (-o out/frame_####.png "
+       "--resume-anyway), then encode them, to resume a long render\n"},
       {renderArgs(video, {"--shard", "1/2"}),
        "--shard: error: --shard does not apply to videos: a video is encoded in one run; "
-       "render shards of frames (-o out/frame_####.png --shard K/N) instead\n"},
+       "render shards of frames (-o out/frame_####.png --shard K/N) instead, then encode them\n"},
+      {renderArgs(video, {"--shard", "auto", "--shard-count", "4"}),
+       "--shard: error: --shard does not apply to videos: a video is encoded in one run; "
+       "render shards of frames (-o out/frame_####.png --shard K/N) instead, then encode them\n"},
+      {renderArgs(video, {"--plan", "4"}),
+       "--plan: error: --plan 4 does not apply to videos: a video is encoded in one run, not in "
+       "shards; --plan 1 estimates its time\n"},
       {renderArgs((work_ / "f_###.png").string(), {"--crf", "20"}),
        "--crf: error: --crf applies to videos only (-o ending in .mp4, .mov or .webm)\n"},
       {renderArgs((work_ / "f_###.png").string(), {"--keep-frames", "x"}),
@@ -169,7 +247,8 @@ TEST_F(RenderVideo, ResumeShardOddSizesAndStrayOptionsAreRefused) {
       {renderArgs(video, {"--crf", "52"}),
        "--crf: error: the crf is 52; H.264 takes 0 (best) to 51 (smallest)\n"},
       {renderArgs((work_ / "fly.webm").string(), {"--crf", "64"}),
-       "--crf: error: the crf is 64; VP9 takes 0 (best) to 63 (smallest)\n"},
+       "--crf: 64 is out of range; give a whole number from 0 to 63\nRun with --help for more "
+       "information.\n"},
   };
   for (const Case& c : afterFfmpeg) {
     const RunResult r = run(c.args);
@@ -183,6 +262,92 @@ TEST_F(RenderVideo, ResumeShardOddSizesAndStrayOptionsAreRefused) {
   EXPECT_EQ(r.status, 2) << describe(r);
   EXPECT_EQ(r.err, video + ": error: the video exists already; use --overwrite to replace it\n");
   EXPECT_EQ(readFile(video), "old");
+}
+
+// Slow enough for a signal to land mid-video: 7 frames of about a quarter second each.
+const std::vector<std::string> kSlow = {"--size", "192x108", "--spp", "16", "--threads", "1"};
+
+TEST_F(RenderVideo, CtrlCToTheProcessGroupAbandonsTheVideoAndLeavesNothing) {
+  if (!onPath("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed (apt-get install ffmpeg)";
+  fs::create_directories(work_);
+  const pid_t pid = start(renderArgs((work_ / "fly.mp4").string(), kSlow));
+  waitForEncoding();
+  // As Ctrl-C in a terminal: the whole foreground process group. ffmpeg runs in its own group,
+  // so it is flypath that stops, and then stops ffmpeg.
+  ::kill(-pid, SIGINT);
+  EXPECT_EQ(waitStatus(pid), 130);
+  const std::string err = readFile(root_ / "io" / "bg.err");
+  EXPECT_NE(err.find("flypath: interrupted by SIGINT: the video " + (work_ / "fly.mp4").string() +
+                     " was abandoned after "),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("nothing was written under its name; a video is encoded in one run: run "
+                     "the same command again to write it\n"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(allWorkFiles(), std::set<std::string>{}) << err;
+  EXPECT_TRUE(ffmpegsOfThisTest().empty());
+}
+
+TEST_F(RenderVideo, SigtermToFlypathAndFfmpegAsASchedulerSendsIt) {
+  if (!onPath("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed (apt-get install ffmpeg)";
+  fs::create_directories(work_);
+  std::vector<std::string> extra = kSlow;
+  extra.insert(extra.end(), {"--keep-frames", (work_ / "kept").string()});
+  const pid_t pid = start(renderArgs((work_ / "fly.mov").string(), extra));
+  waitForEncoding();
+  const std::vector<pid_t> ffmpegs = ffmpegsOfThisTest();
+  ASSERT_EQ(ffmpegs.size(), 1u);
+  ::kill(ffmpegs[0], SIGTERM);
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(waitStatus(pid), 143);
+  const std::string err = readFile(root_ / "io" / "bg.err");
+  EXPECT_NE(err.find("flypath: interrupted by SIGTERM: the video " + (work_ / "fly.mov").string() +
+                     " was abandoned after "),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("frames kept in " + (work_ / "kept").string() +
+                     " (whole; render the rest "
+                     "there with -o " +
+                     (work_ / "kept/frame_####.png").string() +
+                     " --resume, "
+                     "then encode them)"),
+            std::string::npos)
+      << err;
+  // Only whole kept frames (and their folder's manifest); no video, no temporary file.
+  for (const std::string& name : allWorkFiles()) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(name == "kept" || name == "kept/.flypath-manifest.json" ||
+                (name.rfind("kept/frame_", 0) == 0 && name.size() == 19));
+  }
+  EXPECT_TRUE(ffmpegsOfThisTest().empty());
+  // The kept frames resume as an ordinary PNG render: their folder's manifest has the settings.
+  std::vector<std::string> resume = kSlow;
+  resume.push_back("--resume");
+  const RunResult r = run(renderArgs((work_ / "kept/frame_####.png").string(), resume));
+  EXPECT_EQ(r.status, 0) << describe(r);
+  for (int f = 0; f < 7; ++f)
+    EXPECT_TRUE(fs::exists(work_ / ("kept/frame_000" + std::to_string(f) + ".png"))) << f;
+}
+
+TEST_F(RenderVideo, AfterSigkillTheNextRunRemovesTheLeftoversAndWritesTheVideo) {
+  if (!onPath("ffmpeg") || !onPath("ffprobe"))
+    GTEST_SKIP() << "ffmpeg/ffprobe not installed (apt-get install ffmpeg)";
+  fs::create_directories(work_);
+  const std::string video = (work_ / "fly.mp4").string();
+  const pid_t pid = start(renderArgs(video, kSlow));
+  waitForEncoding();
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(waitStatus(pid), 1000 + SIGKILL);
+  // ffmpeg sees the end of its input and finishes its temporary file: never the video's name.
+  for (int i = 0; i < 500 && !ffmpegsOfThisTest().empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_FALSE(fs::exists(video));
+  EXPECT_FALSE(allWorkFiles().empty()) << "the killed run left nothing to clean up";
+  const RunResult r = run(renderArgs(video, {}));
+  ASSERT_EQ(r.status, 0) << describe(r);
+  EXPECT_EQ(allWorkFiles(), std::set<std::string>{"fly.mp4"});
+  EXPECT_EQ(probe(video).at("nb_read_frames"), "7");
 }
 
 }  // namespace
