@@ -15,8 +15,14 @@ path="$root/paths/waypoints.yaml"
 scene="$root/scenes/demo.yaml"
 "$flypath" check "$path"
 "$flypath" sample "$path" -o "$out/flythrough.csv"
-"$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-228x3 --spp 8 \
-  --overwrite
+if command -v ffmpeg >/dev/null 2>&1; then
+  # The video and its frames in one render: every third frame plays at 8 fps, in real time.
+  "$flypath" render "$scene" "$path" -o "$out/flythrough.mp4" --keep-frames "$out/frames" \
+    --frames 0-228x3 --fps 8 --spp 8 --overwrite
+else
+  "$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-228x3 --spp 8 \
+    --overwrite
+fi
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-plot.png"
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-view.html"
 "$flypath" preview "$scene" "$path" -o "$out/flythrough-sheet.png"
@@ -32,9 +38,7 @@ echo "  flythrough-view.html  the path in 3D in a browser (open it; #frame=40&vi
 echo "  flythrough-cams.py    the cameras for Blender (blender -b --python flythrough-cams.py)"
 echo "  flythrough-cams.gltf  the cameras as an animated glTF camera"
 if command -v ffmpeg >/dev/null 2>&1; then
-  ffmpeg -loglevel error -y -framerate 8 -pattern_type glob -i "$out/frames/frame_*.png" \
-    -pix_fmt yuv420p "$out/flythrough.mp4"
-  echo "  flythrough.mp4  the frames as a video (8 fps: every third frame of 24 fps)"
+  echo "  flythrough.mp4  the frames as a video, H.264 (8 fps: every third frame of 24 fps)"
 else
   echo "  (no flythrough.mp4: ffmpeg is not installed; apt-get install ffmpeg to get one)"
 fi

@@ -49,6 +49,19 @@ CLI::Validator wholeNumber(long long lo, long long hi) {
       fmt::format("[{} - {}]", lo, hi));
 }
 
+CLI::Validator positiveNumber(double hi) {
+  return CLI::Validator(
+      [hi](std::string& text) -> std::string {
+        double value = 0;
+        const char* end = text.data() + text.size();
+        const auto [last, error] = std::from_chars(text.data(), end, value);
+        if (error != std::errc() || last != end || !(value > 0) || value > hi)
+          return fmt::format("'{}' is not a number above 0; give one up to {}", text, hi);
+        return {};
+      },
+      fmt::format("(0 - {}]", hi));
+}
+
 void prepareOutputFolders(const std::vector<std::string>& files, bool quiet) {
   std::set<std::string> created;         // the innermost folder each call created, reported once
   std::vector<std::string> all;          // every folder created, outermost first

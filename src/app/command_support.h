@@ -23,6 +23,10 @@ std::pair<int, int> parseImageSize(const std::string& text, const std::string& o
 // CLI::Range would call a word "not in range".
 CLI::Validator wholeNumber(long long lo, long long hi);
 
+// The same for a number above 0 and at most hi ("--fps: '0' is not a number above 0; give one
+// up to 1000").
+CLI::Validator positiveNumber(double hi);
+
 // Every command's output folder, before any work (core/output_folder.h): the folders of
 // `files` are created when missing (mkdir -p) and checked, once per folder, to take a file; a
 // created folder is reported on stderr once ("created the folder out/frames"), unless

@@ -2,12 +2,15 @@
 // the per-frame cameras of a path written for another program, in its axis conventions
 // (export/format_writers.h and the README's table).
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
 #include "app/command_support.h"
 #include "app/commands.h"
+#include "app/signals.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "export/export_format.h"
@@ -60,18 +63,30 @@ std::string outputPath(const exporting::ExportedFile& file, const std::string& o
 }
 
 // Writes the files of an export, each whole or not at all: every file is complete in its
-// temporary before the first is renamed into place.
+// temporary before the first is renamed into place. A SIGINT or SIGTERM before then writes
+// nothing (the temporaries are removed) and ends with 130 / 143.
 void writeExportedFiles(const exporting::ExportedFiles& files, const std::string& output,
                         bool folder) {
   std::vector<std::unique_ptr<AtomicFile>> outputs;
   for (const exporting::ExportedFile& file : files) {
     outputs.push_back(std::make_unique<AtomicFile>(outputPath(file, output, folder), true));
     outputs.back()->stream() << file.text;
+    outputs.back()->stream().flush();
+    if (!outputs.back()->stream())
+      throw IoError(SourceLoc{outputs.back()->path(), 0, 0},
+                    "cannot write the file: " + std::string(std::strerror(errno)));
   }
+  if (StopSignals::stopRequested())
+    throw Interrupted(StopSignals::signal(),
+                      "interrupted by " + signalName(StopSignals::signal()) +
+                          ": the export was abandoned, nothing was written to " + output);
   for (auto& out : outputs) out->commit();
 }
 
 void runExport(const ExportCommandOptions& options) {
+  // Ctrl-C / SIGTERM leave no temporary file, and a `ulimit -f` limit is a write error
+  // ("File too large", exit 1) rather than a kill (app/signals.h).
+  const StopSignals stopSignals;
   // What can be checked before any work is checked first.
   const exporting::ExportFormat& format = chooseFormat(options);
   const sequence::FramePattern pattern(options.framesPattern, SourceLoc{"--frames-pattern", 0, 0});

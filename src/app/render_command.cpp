@@ -63,6 +63,7 @@ struct RenderCommandOptions {
   std::optional<std::string> exposure;  // --exposure: auto or stops
   std::optional<int> crf;               // videos
   std::string keepFrames;               // videos: also write the frames to this folder
+  std::optional<double> fps;            // videos: the frame rate (default: the path's)
 };
 
 VideoRenderRequest videoRequest(const RenderCommandOptions& options) {
@@ -75,6 +76,7 @@ VideoRenderRequest videoRequest(const RenderCommandOptions& options) {
   request.overwrite = options.overwrite;
   request.shard = !options.shard.empty();
   request.plan = options.plan;
+  request.fps = options.fps;
   return request;
 }
 
@@ -195,7 +197,7 @@ void runRender(RenderCommandOptions options) {
   renderOptions.height = height;
   const render::ResolvedSettings resolved =
       render::resolveSettings(description.render, renderOptions);
-  image::VideoOptions videoOptions{width, height, cameraPath.fps, options.crf,
+  image::VideoOptions videoOptions{width, height, options.fps.value_or(cameraPath.fps), options.crf,
                                    writeOptions.toneMap};
   if (video)
     image::validateVideoOptions(
@@ -476,6 +478,11 @@ void registerRenderCommand(CLI::App& app) {
       ->check(wholeNumber(0, 63));
   command->add_option("--keep-frames", options->keepFrames,
                       "Videos: also write the frames as DIR/frame_####.png");
+  command
+      ->add_option("--fps", options->fps,
+                   "Videos: frames per second of the video (default: the path's fps; e.g. 8 "
+                   "for every third frame of a 24 fps path in real time)")
+      ->check(positiveNumber(1000));
   command->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
   command->callback([options] { runRender(*options); });
 }

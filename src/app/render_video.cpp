@@ -50,6 +50,10 @@ void checkNotVideoOptions(const VideoRenderRequest& request) {
     throw Error(SourceLoc{"--keep-frames", 0, 0},
                 "--keep-frames applies to videos only (-o ending in .mp4, .mov or .webm); "
                 "frames are kept anyway");
+  if (request.fps)
+    throw Error(SourceLoc{"--fps", 0, 0},
+                "--fps applies to videos only (-o ending in .mp4, .mov or .webm); frames take "
+                "their times from the path");
 }
 
 }  // namespace flypath::app

@@ -18,8 +18,9 @@ struct VideoRenderRequest {
   bool resume = false;
   bool resumeAnyway = false;
   bool overwrite = false;
-  bool shard = false;       // --shard was given
-  std::optional<int> plan;  // --plan N
+  bool shard = false;         // --shard was given
+  std::optional<int> plan;    // --plan N
+  std::optional<double> fps;  // --fps
 };
 
 // The frame file pattern of --keep-frames DIR: DIR/frame_####.png (a placeholder pattern
@@ -36,7 +37,7 @@ void checkVideoRender(image::VideoContainer container, const VideoRenderRequest&
 std::vector<std::string> videoAndFrameFiles(const std::string& video,
                                             std::vector<std::string> frameFiles);
 
-// --crf and --keep-frames without a video output are an error (they would be ignored).
+// --crf, --keep-frames and --fps without a video output are an error (they would be ignored).
 void checkNotVideoOptions(const VideoRenderRequest& request);
 
 }  // namespace flypath::app

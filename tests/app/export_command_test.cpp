@@ -243,8 +243,18 @@ TEST_F(ExportCommand, BadInputIsRefusedAndNothingIsWritten) {
        2,
        "--size: error: '0x10' is not a size; give WIDTHxHEIGHT, e.g. 1280x720, each from 1 to "
        "16384\n"},
-      {{"-o", (work_ / "file/cams.py").string()}, 1, ""},
-      {{"-o", (work_ / "file/sparse/").string()}, 1, ""},
+      {{"-o", (work_ / "file/cams.py").string()},
+       1,
+       (work_ / "file/cams.py").string() + ": error: cannot write the file: " +
+           (work_ / "file").string() + " is a file, not a folder\n"},
+      {{"-o", (work_ / "file/sparse/").string()},
+       1,
+       (work_ / "file/sparse/cameras.txt").string() + ": error: cannot write the file: " +
+           (work_ / "file").string() + " is a file, not a folder\n"},
+      {{"-o", (work_ / "cams.py").string(), "--scene", (root_ / "missing.yaml").string()},
+       2,
+       (root_ / "missing.yaml").string() + ": error: cannot read the file: No such file or "
+                                           "directory\n"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"export", path};
@@ -257,6 +267,43 @@ TEST_F(ExportCommand, BadInputIsRefusedAndNothingIsWritten) {
     EXPECT_NE(r.err.find("error: "), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_EQ(workFiles(), (std::set<std::string>{"file"})) << c.args[1];
+  }
+}
+
+// A bad path file is refused with its location, whatever the format, and nothing is written.
+TEST_F(ExportCommand, ABadPathFileIsALocatedErrorAndNothingIsWritten) {
+  writeFile(root_ / "bad.yaml",
+            "fps: 24\nframes: 10\ncurve:\n  type: bezier\n  points: [[0,0,0],[1,0,0]]\n"
+            "camera: {fovv: 50}\n");
+  fs::create_directories(work_);
+  for (const std::string name :
+       {"cams.py", "cams.gltf", "cams.chan", "camera_path.json", "transforms.json", "sparse/"}) {
+    const RunResult r =
+        run({"export", (root_ / "bad.yaml").string(), "-o", (work_ / name).string()});
+    EXPECT_EQ(r.status, 2) << describe(r);
+    EXPECT_EQ(r.err, (root_ / "bad.yaml").string() +
+                         ":6:10: error: unknown key 'fovv' in camera; did you mean 'fov'?\n");
+    EXPECT_TRUE(workFiles().empty()) << name;
+  }
+}
+
+// `ulimit -f`: a file larger than the limit is a write error (exit 1, "File too large"), not a
+// kill, and leaves nothing: neither the file nor its temporary (for colmap, none of the three).
+TEST_F(ExportCommand, AFileSizeLimitIsAWriteErrorAndLeavesNothing) {
+  fs::create_directories(work_);
+  for (const std::string name : {"cams.gltf", "sparse/"}) {
+    std::string command = "ulimit -f 4; exec " + shellQuote(FLYPATH_BINARY) + " export " +
+                          shellQuote(examplePath("orbit.yaml")) + " -o " +
+                          shellQuote((work_ / name).string()) + " -q";
+    const std::string err = (root_ / "io" / "limited.err").string();
+    const int raw = std::system(("sh -c " + shellQuote(command) + " 2>" + shellQuote(err)).c_str());
+    ASSERT_TRUE(WIFEXITED(raw)) << name;
+    EXPECT_EQ(WEXITSTATUS(raw), 1) << readFile(err);
+    EXPECT_NE(readFile(err).find("error: cannot write the file: File too large"), std::string::npos)
+        << readFile(err);
+    // colmap's folder is created before the write; nothing is in it.
+    for (const auto& entry : fs::recursive_directory_iterator(work_))
+      EXPECT_TRUE(entry.is_directory()) << entry.path();
   }
 }
 

@@ -176,6 +176,14 @@ TEST_F(RenderVideo, FramesSizeAndCrfAreTheUsers) {
   EXPECT_EQ(stream.at("height"), 20);
   // Lossless is larger than the coarsest quality.
   EXPECT_GT(fs::file_size(work_ / "new/folder/a.mp4"), fs::file_size(work_ / "b.mp4"));
+  // --fps: every second frame in real time, and a fractional rate.
+  ASSERT_EQ(
+      run(renderArgs((work_ / "c.webm").string(), {"--frames", "0-6x2", "--fps", "5"})).status, 0);
+  EXPECT_EQ(probe(work_ / "c.webm").at("r_frame_rate"), "5/1");
+  EXPECT_EQ(probe(work_ / "c.webm").at("nb_read_frames"), "4");
+  ASSERT_EQ(run(renderArgs((work_ / "d.mov").string(), {"--frames", "0-2", "--fps", "2.5"})).status,
+            0);
+  EXPECT_EQ(probe(work_ / "d.mov").at("r_frame_rate"), "5/2");
 }
 
 TEST_F(RenderVideo, KeptFramesAreThePngFramesOfARender) {
@@ -232,6 +240,9 @@ TEST_F(RenderVideo, ResumeShardOddSizesAndStrayOptionsAreRefused) {
       {renderArgs((work_ / "f_###.png").string(), {"--keep-frames", "x"}),
        "--keep-frames: error: --keep-frames applies to videos only (-o ending in .mp4, .mov or "
        ".webm); frames are kept anyway\n"},
+      {renderArgs((work_ / "f_###.png").string(), {"--fps", "12"}),
+       "--fps: error: --fps applies to videos only (-o ending in .mp4, .mov or .webm); frames "
+       "take their times from the path\n"},
   };
   for (const Case& c : cases) {
     const RunResult r = run(c.args);
