@@ -15,6 +15,7 @@
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "app/diagnostics_output.h"
+#include "app/render_budget.h"
 #include "app/render_manifest_check.h"
 #include "app/render_plan.h"
 #include "app/render_video.h"
@@ -202,6 +203,13 @@ void runRender(RenderCommandOptions options) {
   if (video)
     image::validateVideoOptions(
         *video, videoOptions, SourceLoc{options.size.empty() ? options.sceneFile : "--size", 0, 0});
+  // An absurd request is refused here, before the scene is built or a file touched.
+  checkRenderBudget(resolved.width, resolved.height, resolved.samplesPerPixel,
+                    SourceLoc{options.spp             ? std::string("--spp")
+                              : !options.size.empty() ? std::string("--size")
+                                                      : options.sceneFile,
+                              0, 0},
+                    availableMemoryBytes());
 
   if (options.plan) {
     printRenderPlan(description, renderOptions, sampled, allSelected, *options.plan, options.quiet);
