@@ -8,6 +8,7 @@
 
 #include "render/sampler.h"
 #include "render/sampling_warps.h"
+#include "render/triangle_hit.h"
 
 namespace flypath::render {
 
@@ -220,6 +221,17 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
     const GeometryRecord& g = scene_.geometry->geometry(path.geomID);
     const ShadingMaterial* base = &materials[g.material];
     const glm::vec3 wo = -path.direction;
+    if (g.kind == GeometryKind::Triangles) {
+      // The same hit on every Embree kernel (render/triangle_hit.h).
+      TriangleHit hit;
+      if (intersectTriangle(g.positions, g.indices, path.primID, path.origin, path.direction,
+                            hit)) {
+        path.t = hit.t;
+        path.u = hit.u;
+        path.v = hit.v;
+        path.ng = hit.ng;
+      }
+    }
 
     // The hit point and its normals, both turned toward the viewer (two-sided surfaces).
     Surface s;

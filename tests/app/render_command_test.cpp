@@ -78,6 +78,47 @@ TEST_F(RenderCommand, ThreadCountDoesNotChangeAByte) {
   EXPECT_EQ(contents(work_ / "one").size(), 6u);
 }
 
+// Embree's SSE4.2 and AVX2 kernels differ in the last bits of t, u, v and Ng; flypath
+// recomputes each triangle hit (render/triangle_hit.h), so frames of tessellated surfaces
+// differ only where the kernels pick different triangles of a shared edge. On the demo scene
+// at 160x90 (7 frames of the waypoint path) Embree's own hits made 49 of 100,800 pixels
+// differ (0.05 %; 752 of 748,800 at 320x180); recomputed, none here (18 of 748,800 at
+// 320x180), so the bound below is 0.01 %.
+TEST_F(RenderCommand, EmbreeKernelsAgreeOnTrianglesButForSharedEdges) {
+  std::vector<std::vector<float>> frames[2];
+  const char* isas[2] = {"sse4.2", "avx2"};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path folder = work_ / isas[k];
+    const RunResult r = run({"render", std::string(FLYPATH_SOURCE_DIR) + "/scenes/demo.yaml",
+                             std::string(FLYPATH_SOURCE_DIR) + "/paths/waypoints.yaml", "-o",
+                             (folder / "f_###.exr").string(), "-q", "--frames", "0-228x38",
+                             "--size", "160x90", "--spp", "2", "--isa", isas[k]});
+    if (r.status != 0 && r.err.find("cannot use the") != std::string::npos)
+      GTEST_SKIP() << "this CPU has no " << isas[k] << " kernels: " << r.err;
+    ASSERT_EQ(r.status, 0) << describe(r);
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() != ".exr") continue;
+      auto in = OIIO::ImageInput::open(entry.path().string());
+      ASSERT_TRUE(in) << entry.path();
+      std::vector<float> pixels(size_t(in->spec().image_pixels()) * in->spec().nchannels);
+      in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+      frames[k].push_back(std::move(pixels));
+    }
+  }
+  ASSERT_EQ(frames[0].size(), 7u);
+  ASSERT_EQ(frames[1].size(), 7u);
+  size_t differing = 0, pixels = 0;
+  for (size_t f = 0; f < frames[0].size(); ++f)
+    for (size_t p = 0; p < frames[0][f].size(); p += 4, ++pixels)
+      for (size_t c = 0; c < 4; ++c)
+        if (frames[0][f][p + c] != frames[1][f][p + c]) {
+          ++differing;
+          break;
+        }
+  std::printf("sse4.2 vs avx2: %zu of %zu pixels differ\n", differing, pixels);
+  EXPECT_LE(double(differing), 1e-4 * double(pixels));
+}
+
 // EXR headers hold no wall-clock time: the same frame rendered later, with other threads,
 // is the same file.
 TEST_F(RenderCommand, ExrFramesAreByteIdenticalAcrossRunsAndThreadCounts) {

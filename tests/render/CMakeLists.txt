@@ -10,6 +10,7 @@ if(FLYPATH_BUILD_TESTS)
       render_scene_test.cpp
       sampler_test.cpp
       sampling_warps_test.cpp
+      triangle_hit_test.cpp
     LIBS flypath_render)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
