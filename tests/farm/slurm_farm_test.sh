@@ -49,14 +49,27 @@ CONF
 export SLURM_CONF=$conf
 
 started_munge=0
+munge_pid=$slurm/munged.pid
+# Stops what the test started and waits until it is gone (a daemon still shutting down would
+# hold the port and the spool for the next run): TERM, up to 10 s, then KILL.
+stop_daemon() {  # stop_daemon PIDFILE
+  [ -f "$1" ] || return 0
+  local pid
+  pid=$(cat "$1")
+  kill "$pid" 2>/dev/null || return 0
+  for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || return 0; sleep 0.1; done
+  echo "farm test: pid $pid ($1) ignored SIGTERM for 10 s; killing it" >&2
+  kill -9 "$pid" 2>/dev/null || true
+}
 cleanup() {
   scontrol shutdown >/dev/null 2>&1 || true
-  for pidfile in "$slurm/slurmd.pid" "$slurm/slurmctld.pid"; do
-    [ -f "$pidfile" ] && kill "$(cat "$pidfile")" 2>/dev/null || true
-  done
-  if [ $started_munge -eq 1 ] && [ -f "$slurm/munged.pid" ]; then
-    kill "$(cat "$slurm/munged.pid")" 2>/dev/null || true
-  fi
+  stop_daemon "$slurm/slurmd.pid"
+  stop_daemon "$slurm/slurmctld.pid"
+  if [ $started_munge -eq 1 ]; then stop_daemon "$munge_pid"; fi
+  # Whatever the test started must be gone.
+  local left
+  left=$(pgrep -f -- "-f $conf|--pid-file=$munge_pid" || true)
+  [ -z "$left" ] || echo "farm test: still running after cleanup: $left" >&2
 }
 trap cleanup EXIT
 
@@ -67,10 +80,13 @@ if ! munge -n >/dev/null 2>&1; then
   chown -R munge:munge /etc/munge /run/munge /var/log/munge /var/lib/munge 2>/dev/null || true
   chmod 0400 /etc/munge/munge.key
   if id munge >/dev/null 2>&1; then
-    runuser -u munge -- munged --pid-file="$slurm/munged.pid" 2>/dev/null ||
-      munged --force --pid-file="$slurm/munged.pid"
+    # munged runs as munge: its pid file goes where munge may write.
+    mkdir -p "$slurm/munge" && chown munge "$slurm/munge"
+    munge_pid=$slurm/munge/munged.pid
+    runuser -u munge -- munged --pid-file="$munge_pid" 2>/dev/null ||
+      munged --force --pid-file="$munge_pid"
   else
-    munged --force --pid-file="$slurm/munged.pid"
+    munged --force --pid-file="$munge_pid"
   fi
   started_munge=1
   for _ in $(seq 50); do munge -n >/dev/null 2>&1 && break; sleep 0.1; done
