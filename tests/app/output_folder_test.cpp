@@ -9,29 +9,11 @@
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
+#include "tiny_render_scene.h"
 
 namespace {
 
 using namespace flypath::testing;
-
-const char* const kScene =
-    R"(render: {width: 32, height: 18, spp: 1, max_bounces: 1, background: [0.5, 0.6, 0.8]}
-materials:
-  clay: {color: [0.8, 0.5, 0.3], roughness: 0.6}
-lights:
-  - {type: sun, direction: [-1, -0.5, -2], intensity: 3}
-objects:
-  - {type: sphere, center: [0, 0, 1], radius: 1, material: clay}
-  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], size: 40}
-)";
-
-const char* const kPath = R"(fps: 10
-frames: 6
-curve:
-  type: bezier
-  points: [[-8, -6, 2], [-2, -8, 2], [4, -6, 2.5]]
-camera: {look: {at: [0, 0, 1]}}
-)";
 
 size_t occurrences(const std::string& text, const std::string& part) {
   size_t count = 0;
@@ -55,13 +37,9 @@ bool showsWork(const std::string& err) {
   return false;
 }
 
-class OutputFolder : public FlypathCli {
+class OutputFolder : public TinyRenderCli {
  protected:
-  void SetUp() override {
-    FlypathCli::SetUp();
-    writeFile(root_ / "scene.yaml", kScene);
-    writeFile(root_ / "path.yaml", kPath);
-  }
+  OutputFolder() : TinyRenderCli({.width = 32, .height = 18, .spp = 1, .bounces = 1}) {}
 
   // The command line of each command that writes a file, writing to `output` (whose
   // extension is its own: see extension()).
@@ -187,8 +165,8 @@ TEST_F(OutputFolder, ASingleFrameMayBeWrittenToANameWithoutANumber) {
       run({"render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(), "--frames",
            "4", "-o", (work_ / "stills" / "still.png").string(), "-q"});
   ASSERT_EQ(r.status, 0) << describe(r);
-  EXPECT_EQ(tree(work_), (std::set<std::string>{"stills", "stills/.flypath-manifest.json",
-                                                 "stills/still.png"}));
+  EXPECT_EQ(tree(work_),
+            (std::set<std::string>{"stills", "stills/.flypath-manifest.json", "stills/still.png"}));
   auto in = OIIO::ImageInput::open((work_ / "stills" / "still.png").string());
   ASSERT_TRUE(in) << OIIO::geterror();
   EXPECT_EQ(in->spec().width, 32);

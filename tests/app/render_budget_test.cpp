@@ -6,6 +6,7 @@
 
 #include "cli_test_support.h"
 #include "core/error.h"
+#include "tiny_render_scene.h"
 
 namespace {
 
@@ -54,24 +55,7 @@ TEST(RenderBudget, FrameBuffersMustFitInTheFreeMemory) {
   }
 }
 
-const char* const kScene =
-    R"(render: {width: 48, height: 27, spp: 2, max_bounces: 2}
-objects:
-  - {type: sphere, center: [0, 0, 1], radius: 1}
-)";
-const char* const kPath = R"(fps: 10
-frames: 6
-curve: {type: bezier, points: [[-8, -6, 2], [-2, -8, 2], [4, -6, 2.5]]}
-)";
-
-class RenderBudgetCli : public FlypathCli {
- protected:
-  void SetUp() override {
-    FlypathCli::SetUp();
-    writeFile(root_ / "scene.yaml", kScene);
-    writeFile(root_ / "path.yaml", kPath);
-  }
-};
+class RenderBudgetCli : public TinyRenderCli {};
 
 // The real binary refuses before it builds the scene or creates the output folder.
 TEST_F(RenderBudgetCli, AbsurdRequestsAreRefusedBeforeAnyWork) {

@@ -10,46 +10,16 @@
 
 #include "cli_test_support.h"
 #include "support/gltf_quad.h"
+#include "tiny_render_scene.h"
 
 namespace {
 
 using namespace flypath::testing;
 
-const char* const kScene =
-    R"(render: {width: 48, height: 27, spp: 2, max_bounces: 2, background: [0.5, 0.6, 0.8]}
-materials:
-  clay: {color: [0.8, 0.5, 0.3], roughness: 0.6}
-lights:
-  - {type: sun, direction: [-1, -0.5, -2], intensity: 3}
-objects:
-  - {type: sphere, center: [0, 0, 1], radius: 1, material: clay}
-  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], size: 40}
-)";
+const std::string kScene = tinySceneYaml({});
 
-const char* const kPath = R"(fps: 10
-frames: 6
-curve:
-  type: bezier
-  points: [[-8, -6, 2], [-2, -8, 2], [4, -6, 2.5]]
-camera: {look: {at: [0, 0, 1]}}
-)";
-
-class RenderCommand : public FlypathCli {
+class RenderCommand : public TinyRenderCli {
  protected:
-  void SetUp() override {
-    FlypathCli::SetUp();
-    writeFile(root_ / "scene.yaml", kScene);
-    writeFile(root_ / "path.yaml", kPath);
-  }
-  RunResult render(const fs::path& folder, std::vector<std::string> extra,
-                   const std::string& pattern = "f_###.png") const {
-    fs::create_directories(folder);
-    std::vector<std::string> args = {
-        "render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(),
-        "-o",     (folder / pattern).string(),     "-q"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    return run(args);
-  }
   // The folder's files but its .flypath-manifest.json (render_faults_test.cpp tests that).
   std::map<std::string, std::string> contents(const fs::path& folder) const {
     std::map<std::string, std::string> files;

@@ -19,47 +19,19 @@
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
+#include "tiny_render_scene.h"
 
 namespace {
 
 using namespace flypath::testing;
 
-const char* const kScene =
-    R"(render: {width: 48, height: 27, spp: 2, max_bounces: 2, background: [0.5, 0.6, 0.8]}
-materials:
-  clay: {color: [0.8, 0.5, 0.3], roughness: 0.6}
-lights:
-  - {type: sun, direction: [-1, -0.5, -2], intensity: 3}
-objects:
-  - {type: sphere, center: [0, 0, 1], radius: 1, material: clay}
-  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], size: 40}
-)";
+const std::string kScene = tinySceneYaml({});
 
-const char* const kPath = R"(fps: 10
-frames: 8
-curve:
-  type: bezier
-  points: [[-8, -6, 2], [-2, -8, 2], [4, -6, 2.5]]
-camera: {look: {at: [0, 0, 1]}}
-)";
-
-class RenderFaults : public FlypathCli {
+class RenderFaults : public TinyRenderCli {
  protected:
-  void SetUp() override {
-    FlypathCli::SetUp();
-    writeFile(root_ / "scene.yaml", kScene);
-    writeFile(root_ / "path.yaml", kPath);
-  }
+  RenderFaults() : TinyRenderCli({.frames = 8}) {}
   std::vector<std::string> args(const fs::path& folder, std::vector<std::string> extra) const {
-    std::vector<std::string> all = {
-        "render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(),
-        "-o",     (folder / "f_###.png").string(), "-q"};
-    all.insert(all.end(), extra.begin(), extra.end());
-    return all;
-  }
-  RunResult render(const fs::path& folder, std::vector<std::string> extra) const {
-    fs::create_directories(folder);
-    return run(args(folder, extra));
+    return renderArgs(folder, extra);
   }
   // Starts flypath without waiting (stdout and stderr to files in io/); returns its pid.
   pid_t start(const std::vector<std::string>& arguments, const std::string& tag = "bg") const {
