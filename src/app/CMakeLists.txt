@@ -10,6 +10,7 @@ add_library(flypath_app
   preview_command.cpp
   render_command.cpp
   render_manifest_check.cpp
+  frame_progress.cpp
   render_budget.cpp
   render_plan.cpp
   render_video.cpp

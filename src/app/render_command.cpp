@@ -15,6 +15,7 @@
 #include "app/command_support.h"
 #include "app/commands.h"
 #include "app/diagnostics_output.h"
+#include "app/frame_progress.h"
 #include "app/render_budget.h"
 #include "app/render_manifest_check.h"
 #include "app/render_plan.h"
@@ -65,6 +66,7 @@ struct RenderCommandOptions {
   std::optional<int> crf;               // videos
   std::string keepFrames;               // videos: also write the frames to this folder
   std::optional<double> fps;            // videos: the frame rate (default: the path's)
+  double progressEvery = 10.0;          // --progress-every: seconds, 0 = never
 };
 
 VideoRenderRequest videoRequest(const RenderCommandOptions& options) {
@@ -179,6 +181,8 @@ void runRender(RenderCommandOptions options) {
   renderOptions.threads = options.threads;
   renderOptions.isa = options.isa;
   renderOptions.cancel = &StopSignals::stopRequested();
+  std::atomic<std::uint64_t> tilesDone{0};  // progress within long frames
+  renderOptions.tilesDone = &tilesDone;
   const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
   // PNG, JPEG and TIFF frames are exposed by --exposure or the scene's render.exposure: stops,
   // or auto, metered below once the scene is built.
@@ -303,6 +307,9 @@ void runRender(RenderCommandOptions options) {
   }
 
   image::AsyncImageWriter writer;
+  FrameProgress progress(tilesDone, renderer.tileCount(),
+                         options.quiet || !(options.progressEvery > 0.0),
+                         std::chrono::milliseconds(std::int64_t(options.progressEvery * 1000.0)));
   const auto renderStart = Clock::now();
   std::uint64_t rays = 0;
   std::optional<int> abandoned;  // the frame a signal stopped
@@ -311,12 +318,15 @@ void runRender(RenderCommandOptions options) {
     const path::CameraFrame& camera = sampled.frames[static_cast<size_t>(todo[k])];
     if (StopSignals::stopRequested()) break;
     render::Film film;
+    progress.begin(camera.frame);
     try {
       film = renderer.renderFrame(camera, camera.fovYDegrees, camera.frame);
     } catch (const render::RenderCancelled&) {
+      progress.end();
       abandoned = camera.frame;
       break;
     }
+    progress.end();
     ++done;
     rays += renderer.stats().rays.total();
     image::ImageWriteJob job;
@@ -477,6 +487,12 @@ void registerRenderCommand(CLI::App& app) {
                       "sequence, metered from a fast pass over 12 evenly spaced frames: the "
                       "median luminance to middle grey) or stops (+1 doubles); default: the "
                       "scene's render.exposure");
+  command
+      ->add_option("--progress-every", options->progressEvery,
+                   "While a frame renders longer than this, a progress line every SECONDS (its "
+                   "tiles done, elapsed, ETA); 0: only the line per frame")
+      ->default_val(10.0)
+      ->check(CLI::Range(0.0, 86400.0));
   command->add_option("--exr-compression", options->exrCompression,
                       "EXR compression: zip (default), piz, dwaa:45, none, ...");
   command

@@ -28,8 +28,13 @@ class FlushDenormals {
 FrameRenderer::FrameRenderer(const SceneContext& scene, tbb::task_arena& arena)
     : scene_(scene), arena_(arena), workers_([this] { return Worker(scene_); }) {}
 
+int FrameRenderer::tileCount(int width, int height) {
+  return ((width + kTileSize - 1) / kTileSize) * ((height + kTileSize - 1) / kTileSize);
+}
+
 TileStats FrameRenderer::render(const FrameContext& frame, Film& film,
-                                const std::atomic<bool>* cancel) {
+                                const std::atomic<bool>* cancel,
+                                std::atomic<std::uint64_t>* tilesDone) {
   const int tilesX = (frame.width + kTileSize - 1) / kTileSize;
   const int tilesY = (frame.height + kTileSize - 1) / kTileSize;
   for (Worker& worker : workers_) worker.stats = TileStats{};
@@ -45,6 +50,7 @@ TileStats FrameRenderer::render(const FrameContext& frame, Film& film,
             const int y0 = (tile / tilesX) * kTileSize;
             worker.tracer.renderTile(frame, x0, y0, std::min(x0 + kTileSize, frame.width),
                                      std::min(y0 + kTileSize, frame.height), film, worker.stats);
+            if (tilesDone) tilesDone->fetch_add(1, std::memory_order_relaxed);
           }
         });
   });

@@ -5,6 +5,7 @@
 // keeps one PathTracer. Tiles write disjoint pixels, so no locks or atomics touch the film.
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -22,9 +23,12 @@ class FrameRenderer {
   // Renders every tile of `film` (already sized frame.width x frame.height) and returns what
   // it cost, summed over the tiles.
   // When `cancel` becomes true, the tiles not yet started are skipped (the film is then
-  // incomplete; the caller abandons it).
-  TileStats render(const FrameContext& frame, Film& film,
-                   const std::atomic<bool>* cancel = nullptr);
+  // incomplete; the caller abandons it). `tilesDone`, when set, counts the finished tiles.
+  TileStats render(const FrameContext& frame, Film& film, const std::atomic<bool>* cancel = nullptr,
+                   std::atomic<std::uint64_t>* tilesDone = nullptr);
+
+  // The tiles of a width x height frame.
+  static int tileCount(int width, int height);
 
  private:
   struct Worker {

@@ -48,6 +48,9 @@ struct RenderOptions {
   // When set, renderFrame checks it between tiles: once true, the frame is abandoned (the
   // remaining tiles are skipped) and renderFrame throws RenderCancelled. For SIGINT/SIGTERM.
   const std::atomic<bool>* cancel = nullptr;
+  // When set, incremented after each tile a frame finishes (Renderer::tileCount() tiles a
+  // frame), so that a caller can show progress within a long frame. Not reset between frames.
+  std::atomic<std::uint64_t>* tilesDone = nullptr;
 };
 
 // Thrown by Renderer::renderFrame when RenderOptions::cancel became true during the frame.

@@ -84,6 +84,10 @@ Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
+int Renderer::tileCount() const {
+  return FrameRenderer::tileCount(impl_->settings.width, impl_->settings.height);
+}
+
 const ResolvedSettings& Renderer::settings() const {
   return impl_->settings;
 }
@@ -137,7 +141,8 @@ void Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, 
       s.seed, s.seedMode == SeedMode::Animated ? std::uint32_t(frameNumber) : 0u);
 
   const Clock::time_point start = Clock::now();
-  const TileStats tiles = impl.frames->render(frame, film, impl.options.cancel);
+  const TileStats tiles =
+      impl.frames->render(frame, film, impl.options.cancel, impl.options.tilesDone);
   impl.device.throwIfError("rendering a frame");
   if (impl.options.cancel && impl.options.cancel->load()) throw RenderCancelled();
 

@@ -50,6 +50,8 @@ class Renderer {
                    const FrameOverrides& overrides);
 
   const ResolvedSettings& settings() const;
+  // The tiles of a frame at the settings' size (what RenderOptions::tilesDone counts).
+  int tileCount() const;
   // Scene build figures, and the last frame's and all frames' costs.
   RenderStats stats() const;
 

@@ -2,6 +2,8 @@
 
 #include "app/render_budget.h"
 
+#include <regex>
+
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
@@ -81,6 +83,31 @@ TEST_F(RenderBudgetCli, AbsurdRequestsAreRefusedBeforeAnyWork) {
       << scene.err;
   EXPECT_EQ(scene.err.find("building the scene"), std::string::npos) << scene.err;
   EXPECT_FALSE(fs::exists(folder));
+}
+
+// A long frame shows its progress while it renders (here every 50 ms of a frame that takes
+// far longer: 240x135 at 32 spp); --progress-every 0 and -q show none.
+TEST_F(RenderBudgetCli, LongFramesShowTheirProgressWhileTheyRender) {
+  const std::vector<std::string> slow = {"--frames", "0", "--size", "240x135", "--spp", "32"};
+  auto args = [&](const fs::path& folder, std::vector<std::string> extra) {
+    std::vector<std::string> all = {"render", sceneFile().string(), pathFile().string(), "-o",
+                                    (folder / "f_###.exr").string()};
+    all.insert(all.end(), slow.begin(), slow.end());
+    all.insert(all.end(), extra.begin(), extra.end());
+    return all;
+  };
+  const RunResult shown = run(args(work_ / "a", {"--progress-every", "0.05"}));
+  ASSERT_EQ(shown.status, 0) << describe(shown);
+  const std::regex line(R"(frame 0: \d+% of its tiles, elapsed [^,]+, ETA [^\n]+\n)");
+  EXPECT_TRUE(std::regex_search(shown.err, line)) << shown.err;
+  const RunResult off = run(args(work_ / "b", {"--progress-every", "0"}));
+  ASSERT_EQ(off.status, 0) << describe(off);
+  EXPECT_EQ(off.err.find("of its tiles"), std::string::npos) << off.err;
+  const RunResult quiet = run(args(work_ / "c", {"--progress-every", "0.05", "-q"}));
+  ASSERT_EQ(quiet.status, 0) << describe(quiet);
+  EXPECT_EQ(quiet.err, "");
+  // Progress changes no pixel.
+  EXPECT_EQ(readFile(work_ / "a" / "f_000.exr"), readFile(work_ / "b" / "f_000.exr"));
 }
 
 }  // namespace
