@@ -58,6 +58,9 @@ for target in "${targets[@]}"; do
   dict=()
   case $target in path_loader | scene_loader) dict=(-dict="$root/tests/fuzz/yaml.dict") ;; esac
   echo "flypath fuzz: $target for ${seconds} s (log: $log)" >&2
+  # Findings of this run only: what an earlier run left in artifacts/ was reported then.
+  stamp=$build_dir/.fuzz-start-$target
+  touch "$stamp"
   status=0
   ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$root/tools/sanitize/lsan.supp \
     "$build_dir/tests/fuzz/fuzz_$target" "$build_dir/corpus/$target" \
@@ -67,7 +70,7 @@ for target in "${targets[@]}"; do
     grep -oE '^#[0-9]+' "$log" | tail -1 | tr -d '#' || echo '?')
   cov=$(grep -oE 'cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 || true)
   corpus=$(find "$build_dir/corpus/$target" -type f | wc -l)
-  found=$(find "$artifacts" -type f | wc -l)
+  found=$(find "$artifacts" -type f -newer "$stamp" | wc -l)
   summary+=("$(printf '%-13s %10s execs  %-22s corpus %5d  findings %d  exit %d' \
     "$target" "$execs" "${cov:-cov: ?}" "$corpus" "$found" "$status")")
   if [ "$status" -ne 0 ] || [ "$found" -ne 0 ]; then
