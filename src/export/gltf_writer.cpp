@@ -95,16 +95,21 @@ ExportedFiles writeGltf(const CameraExport& cameras) {
   channels.push_back({{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}});
   channels.push_back({{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}});
   json gltf;
+  json animations = {{{"name", "flypath_camera"}, {"samplers", samplers}, {"channels", channels}}};
   if (fovAnimated) {
+    // The fov in an animation of its own: readers without KHR_animation_pointer (Assimp 5.2
+    // takes its unknown path for a translation) still play the camera's animation right.
     const size_t fovAccessor = addAccessor(fovs, "SCALAR", 1, false);
-    samplers.push_back(
-        {{"input", timeAccessor}, {"output", fovAccessor}, {"interpolation", "STEP"}});
-    channels.push_back(
-        {{"sampler", 2},
-         {"target",
-          {{"path", "pointer"},
-           {"extensions",
-            {{"KHR_animation_pointer", {{"pointer", "/cameras/0/perspective/yfov"}}}}}}}});
+    animations.push_back(
+        {{"name", "flypath_fov"},
+         {"samplers",
+          {{{"input", timeAccessor}, {"output", fovAccessor}, {"interpolation", "STEP"}}}},
+         {"channels",
+          {{{"sampler", 0},
+            {"target",
+             {{"path", "pointer"},
+              {"extensions",
+               {{"KHR_animation_pointer", {{"pointer", "/cameras/0/perspective/yfov"}}}}}}}}}}});
     gltf["extensionsUsed"] = {"KHR_animation_pointer"};
   }
 
@@ -133,8 +138,7 @@ ExportedFiles writeGltf(const CameraExport& cameras) {
                        {{"yfov", radians(first.fovYDegrees)},
                         {"aspectRatio", double(cameras.width) / double(cameras.height)},
                         {"znear", 0.01}}}}};
-  gltf["animations"] = {
-      {{"name", "flypath_camera"}, {"samplers", samplers}, {"channels", channels}}};
+  gltf["animations"] = animations;
   gltf["accessors"] = accessors;
   gltf["bufferViews"] = views;
   gltf["buffers"] = {{{"byteLength", buffer.size()},
