@@ -25,6 +25,10 @@ camera:
       times: [0, 100, 300, 416.625]
 EOF
 "$flypath" check "$work/path.yaml" >/dev/null
+# The baseline: loading and sampling the path, written as flypath's own CSV.
+/usr/bin/time -o "$work/time" -f "%e %M" "$flypath" sample "$work/path.yaml" -o "$work/frames.csv" -q
+read -r seconds kb < "$work/time"
+echo "baseline: flypath sample -o frames.csv: $seconds s, $kb KB peak"
 printf '%-11s %-17s %9s %9s %9s %10s %12s\n' format file "run 1 s" "run 2 s" "run 3 s" "peak KB" "bytes"
 for spec in blender:cams.py gltf:cams.gltf chan:cams.chan nerfstudio:camera_path.json \
   transforms:transforms.json colmap:sparse/; do
