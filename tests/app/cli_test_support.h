@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -23,9 +24,8 @@ namespace flypath::testing {
 namespace fs = std::filesystem;
 
 const char* const kHeader = "frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed,fov";
-const std::vector<std::string> kColumns = {"frame", "time", "t",  "s",  "x",  "y",  "z",
-                                           "gx",    "gy",   "gz", "ux", "uy", "uz", "speed",
-                                           "fov"};
+const std::vector<std::string> kColumns = {"frame", "time", "t",  "s",  "x",  "y",     "z",  "gx",
+                                           "gy",    "gz",   "ux", "uy", "uz", "speed", "fov"};
 
 inline std::string examplePath(const std::string& name) {
   return std::string(FLYPATH_SOURCE_DIR) + "/paths/" + name;
@@ -81,6 +81,39 @@ struct RunResult {
 inline std::string describe(const RunResult& run) {
   return "status " + std::to_string(run.status) + "\nstdout:\n" + run.out.substr(0, 2000) +
          "\nstderr:\n" + run.err;
+}
+
+// Starts the flypath binary with `arguments` without waiting, as the leader of its own
+// process group (so that a test can signal it and its children), stdout and stderr to
+// `ioFolder`/TAG.out and TAG.err; returns its pid.
+inline pid_t startFlypath(const fs::path& ioFolder, const std::vector<std::string>& arguments,
+                          const std::string& tag = "bg") {
+  const std::string out = (ioFolder / (tag + ".out")).string();
+  const std::string err = (ioFolder / (tag + ".err")).string();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(o, 1);
+    ::dup2(e, 2);
+    std::vector<char*> argv;
+    std::string binary = FLYPATH_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = arguments;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(binary.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits for `pid`: its exit status, or 1000 + the signal that ended it.
+inline int waitExitStatus(pid_t pid) {
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : (WIFSIGNALED(raw) ? 1000 + WTERMSIG(raw) : -1);
 }
 
 class FlypathCli : public ::testing::Test {

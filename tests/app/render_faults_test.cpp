@@ -33,33 +33,11 @@ class RenderFaults : public TinyRenderCli {
   std::vector<std::string> args(const fs::path& folder, std::vector<std::string> extra) const {
     return renderArgs(folder, extra);
   }
-  // Starts flypath without waiting (stdout and stderr to files in io/); returns its pid.
+  // Starts flypath without waiting (tests/app/cli_test_support.h); returns its pid.
   pid_t start(const std::vector<std::string>& arguments, const std::string& tag = "bg") const {
-    const std::string out = (root_ / "io" / (tag + ".out")).string();
-    const std::string err = (root_ / "io" / (tag + ".err")).string();
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::setpgid(0, 0);
-      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(o, 1);
-      ::dup2(e, 2);
-      std::vector<char*> argv;
-      std::string binary = FLYPATH_BINARY;
-      argv.push_back(binary.data());
-      std::vector<std::string> copy = arguments;
-      for (std::string& a : copy) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(binary.c_str(), argv.data());
-      ::_exit(127);
-    }
-    return pid;
+    return startFlypath(root_ / "io", arguments, tag);
   }
-  static int waitStatus(pid_t pid) {
-    int raw = 0;
-    ::waitpid(pid, &raw, 0);
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : (WIFSIGNALED(raw) ? 1000 + WTERMSIG(raw) : -1);
-  }
+  static int waitStatus(pid_t pid) { return waitExitStatus(pid); }
   // Frame files only: names not starting with '.' (temporary files and the manifest do).
   std::map<std::string, std::string> frames(const fs::path& folder) const {
     std::map<std::string, std::string> files;

@@ -69,34 +69,11 @@ class RenderVideo : public FlypathCli {
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     return nlohmann::json::parse(readFile(out)).at("streams").at(0);
   }
-  // Starts flypath without waiting, as the leader of its own process group (stdout and stderr
-  // to io/bg.out, io/bg.err); returns its pid.
+  // Starts flypath without waiting (tests/app/cli_test_support.h); returns its pid.
   pid_t start(const std::vector<std::string>& arguments) const {
-    const std::string out = (root_ / "io" / "bg.out").string();
-    const std::string err = (root_ / "io" / "bg.err").string();
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::setpgid(0, 0);
-      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(o, 1);
-      ::dup2(e, 2);
-      std::vector<char*> argv;
-      std::string binary = FLYPATH_BINARY;
-      argv.push_back(binary.data());
-      std::vector<std::string> copy = arguments;
-      for (std::string& a : copy) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(binary.c_str(), argv.data());
-      ::_exit(127);
-    }
-    return pid;
+    return startFlypath(root_ / "io", arguments);
   }
-  static int waitStatus(pid_t pid) {
-    int raw = 0;
-    ::waitpid(pid, &raw, 0);
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : (WIFSIGNALED(raw) ? 1000 + WTERMSIG(raw) : -1);
-  }
+  static int waitStatus(pid_t pid) { return waitExitStatus(pid); }
   // The pids of the ffmpeg processes writing into this test's folder (from /proc).
   std::vector<pid_t> ffmpegsOfThisTest() const {
     std::vector<pid_t> pids;
