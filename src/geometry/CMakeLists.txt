@@ -5,12 +5,15 @@ find_package(meshoptimizer REQUIRED)
 
 add_library(flypath_geometry
   mesh_distance.cpp
+  mesh_file_text.cpp
   mesh_import.cpp
   mesh_simplify.cpp
   mesh_welding.cpp
   mesh_writer.cpp
   nurbs_shapes.cpp
+  obj_reader.cpp
   ply_header.cpp
+  ply_reader.cpp
   primitives.cpp
   surface_tessellator.cpp
   triangle_mesh.cpp)

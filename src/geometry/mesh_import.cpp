@@ -17,7 +17,9 @@
 #include <assimp/scene.h>
 
 #include "core/error.h"
+#include "geometry/obj_reader.h"
 #include "geometry/ply_header.h"
+#include "geometry/ply_reader.h"
 
 namespace flypath::geometry {
 
@@ -90,10 +92,28 @@ namespace {
 // Checks the file and parses it with Assimp; the scene lives as long as `importer`.
 const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
                          const SourceLoc& loc);
+// Checks that the file is there, a regular file, readable, of a known kind.
+void checkMeshFile(const std::filesystem::path& file, const SourceLoc& loc);
+// OBJ and PLY are read by flypath's own readers (geometry/obj_reader.h, ply_reader.h), many
+// times faster than Assimp; Assimp reads the rest.
+bool ownReader(const std::filesystem::path& file) {
+  const std::string extension = lowerExtension(file);
+  return extension == ".obj" || extension == ".ply";
+}
+ImportedModel readOwn(const std::filesystem::path& file, const SourceLoc& loc, bool byMaterial,
+                      bool yUpToZUp) {
+  checkMeshFile(file, loc);
+  return lowerExtension(file) == ".obj" ? readObjFile(file, loc, byMaterial, yUpToZUp)
+                                        : readPlyFile(file, loc, yUpToZUp);
+}
 }  // namespace
 
 ImportedMesh importMesh(const std::filesystem::path& file, const SourceLoc& where) {
   const SourceLoc loc = where.file.empty() ? SourceLoc{file.string(), 0, 0} : where;
+  if (ownReader(file)) {
+    ImportedModel model = readOwn(file, loc, false, false);
+    return ImportedMesh{std::move(model.parts.front().mesh), model.repair};
+  }
   std::string quoted = "'";
   quoted.append(file.string()).append("'");
   Assimp::Importer importer;
@@ -197,6 +217,7 @@ ImportedMaterial importMaterial(const aiScene& scene, const aiMaterial& source,
 ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& where,
                           bool yUpToZUp) {
   const SourceLoc loc = where.file.empty() ? SourceLoc{file.string(), 0, 0} : where;
+  if (ownReader(file)) return readOwn(file, loc, true, yUpToZUp);
   std::string quoted = "'";
   quoted.append(file.string()).append("'");
   Assimp::Importer importer;
@@ -252,8 +273,7 @@ ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& wh
 
 namespace {
 
-const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
-                         const SourceLoc& loc) {
+void checkMeshFile(const std::filesystem::path& file, const SourceLoc& loc) {
   std::string quoted = "'";
   quoted.append(file.string()).append("'");
 
@@ -281,6 +301,13 @@ const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path
       if (auto problem = plyHeaderProblem(probe))
         throw Error(loc, "cannot load the mesh file " + quoted + ": " + *problem);
   }
+}
+
+const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
+                         const SourceLoc& loc) {
+  checkMeshFile(file, loc);
+  std::string quoted = "'";
+  quoted.append(file.string()).append("'");
 
   // Parse and post-process.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -3,6 +3,8 @@ if(FLYPATH_BUILD_TESTS)
     SOURCES
       mesh_distance_test.cpp
       mesh_import_test.cpp
+      obj_reader_test.cpp
+      ply_reader_test.cpp
       mesh_simplify_test.cpp
       ply_header_test.cpp
       mesh_welding_test.cpp

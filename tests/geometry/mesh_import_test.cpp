@@ -140,8 +140,11 @@ TEST(MeshImport, MalformedFilesGiveErrorsWithoutCrashing) {
                 "' holds no valid triangle: all 1 are degenerate or have non-finite vertices");
   EXPECT_NE(errorText(objects / "issue-140-zero-face-idx.obj").find("cannot load the mesh file"),
             std::string::npos);
-  EXPECT_NE(errorText(objects / "points-prim.obj").find("cannot load the mesh file"),
-            std::string::npos);
+  // Points and lines only (flypath's OBJ reader drops them, as Assimp did).
+  EXPECT_EQ(errorText(objects / "points-prim.obj"),
+            (objects / "points-prim.obj").string() + ": error: the mesh file '" +
+                (objects / "points-prim.obj").string() +
+                "' holds no triangles (only points or lines, or nothing); a mesh needs faces");
 }
 
 TEST(MeshImport, MissingAndUnreadableFilesAreClearErrors) {
