@@ -277,17 +277,23 @@ void runRender(RenderCommandOptions options) {
       options.quiet);
   if (writeFrames) removeStaleTemporaryFiles(pattern, todo);
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
-  const scene::Scene scene = scene::buildScene(description);
+  scene::Scene scene = scene::buildScene(description);
+  const double loadSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   render::Renderer renderer(scene, renderOptions);
+  // Embree's buffers hold the triangles now: the scene's copy would only double the memory.
+  scene::releaseMeshes(scene);
+  const double readySeconds = std::chrono::duration<double>(Clock::now() - start).count();
   // Written once the scene built: a scene that fails to build leaves the folder untouched.
   if (writeFrames) writeManifest(folder, manifest, !changes.empty());
   const render::ResolvedSettings& settings = renderer.settings();
   if (!options.quiet) {
     const render::RenderStats stats = renderer.stats();
     std::fprintf(stderr,
-                 "scene: %zu triangles, %zu spheres, built in %.2f s; rendering %zu frames "
-                 "(%d skipped) at %dx%d, %d spp, %d bounces, %d threads\n",
-                 stats.triangles, stats.spheres, stats.sceneBuildSeconds, todo.size(), skipped,
+                 "scene: %zu triangles, %zu spheres, built in %.2f s; start-up %.3f s (loading "
+                 "%.3f s, BVH %.3f s); rendering %zu frames (%d skipped) at %dx%d, %d spp, %d "
+                 "bounces, %d threads\n",
+                 stats.triangles, stats.spheres, stats.sceneBuildSeconds, readySeconds,
+                 loadSeconds, stats.sceneBuildSeconds, todo.size(), skipped,
                  settings.width, settings.height, settings.samplesPerPixel, settings.maxBounces,
                  settings.threads);
   }

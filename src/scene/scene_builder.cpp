@@ -85,9 +85,15 @@ SceneObject buildObject(const ObjectDescription& description) {
     object.maxDeviation = tessellation.maxDeviation * stretch;
   } else if (const auto* mesh = std::get_if<MeshShape>(&description.shape)) {
     // One mesh in the object's own material (the file's materials are not used).
-    for (const geometry::MeshPart& part :
-         geometry::importModel(mesh->file, description.source, mesh->yUpToZUp).parts)
-      geometry::appendMesh(object.mesh, part.mesh);
+    // The first part is moved, not copied: a big mesh is held once.
+    for (geometry::MeshPart& part :
+         geometry::importModel(mesh->file, description.source, mesh->yUpToZUp).parts) {
+      if (object.mesh.positions.empty())
+        object.mesh = std::move(part.mesh);
+      else
+        geometry::appendMesh(object.mesh, part.mesh);
+      part.mesh = geometry::TriangleMesh();  // freed at once, not after the last part
+    }
   } else if (const auto* sphere = std::get_if<SphereShape>(&description.shape)) {
     // The exact sphere for the renderer; its tessellation for everything else. A transform
     // that does not scale uniformly would make it an ellipsoid: keep the mesh only then.
@@ -171,6 +177,10 @@ Scene buildScene(const SceneDescription& description, const BuildProgress& progr
     if (progress) progress(i, description.objects.size(), scene.objects.back());
   }
   return scene;
+}
+
+void releaseMeshes(Scene& scene) {
+  for (SceneObject& object : scene.objects) object.mesh = geometry::TriangleMesh();
 }
 
 }  // namespace flypath::scene

@@ -16,4 +16,9 @@ using BuildProgress = std::function<void(size_t, size_t, const SceneObject&)>;
 // Throws Error located at the object's entry in the scene file.
 Scene buildScene(const SceneDescription& description, const BuildProgress& progress = {});
 
+// Frees every object's triangles (the renderer holds its own single-precision copy in
+// Embree's buffers once it is built, so a render need not keep both). Names, materials,
+// exact spheres and deviations stay.
+void releaseMeshes(Scene& scene);
+
 }  // namespace flypath::scene
