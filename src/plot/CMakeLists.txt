@@ -13,7 +13,8 @@ add_library(flypath_plot
   path_plot.cpp
   plot_layout.cpp
   plot_samples.cpp
-  projection.cpp)
+  projection.cpp
+  scene_raster.cpp)
 target_include_directories(flypath_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_plot
   PUBLIC flypath_path flypath_geometry flypath_core flypath_glm

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <functional>
 #include <future>
@@ -19,6 +20,7 @@
 #include "plot/colormap.h"
 #include "plot/nice_ticks.h"
 #include "plot/plot_samples.h"
+#include "plot/scene_raster.h"
 
 namespace flypath::plot {
 
@@ -251,6 +253,7 @@ const TextStyle kPanelTitle{12.0, true, kInk};
 // (to shade).
 struct PanelView {
   Project project;
+  bool perspective = false;
   std::function<double(const glm::dvec3&)> inFront;
   std::function<double(const glm::dvec3&)> depth;
   std::function<glm::dvec3(const glm::dvec3&)> towardViewer;
@@ -258,14 +261,14 @@ struct PanelView {
 
 PanelView orthoPanelView(const OrthoMapping& m) {
   const SignedAxis toward = m.view.towardViewer;
-  return {projectOrtho(m), [](const glm::dvec3&) { return 1.0; },
+  return {projectOrtho(m), false, [](const glm::dvec3&) { return 1.0; },
           [toward](const glm::dvec3& p) { return -toward.of(p); },
           [v = toward.vector()](const glm::dvec3&) { return v; }};
 }
 
 PanelView perspectivePanelView(const PerspectiveMapping& m) {
   // Clipped a little beyond the projection's own near limit, so clipped points project.
-  return {projectPerspective(m),
+  return {projectPerspective(m), true,
           [m](const glm::dvec3& p) { return m.depth(p) - 2.0 * m.nearDistance; },
           [m](const glm::dvec3& p) { return m.depth(p); },
           [eye = m.eye](const glm::dvec3& p) { return glm::normalize(eye - p); }};
@@ -296,10 +299,11 @@ void segmentPath(cairo_t* cr, glm::dvec3 a, glm::dvec3 b, const PanelView& view)
   cairo_line_to(cr, q->x, q->y);
 }
 
-// The objects, flat-shaded and painted back to front (the painter's algorithm: the nearest
-// triangle of each pixel is painted last) in neutral greys, into an offscreen image at twice
-// the panel's resolution without antialiasing (separately antialiased neighbours would show
-// seams), then scaled down with a box filter into the panel: smooth edges, no seams. An image
+// The objects, flat-shaded in neutral greys with a depth buffer (the nearest triangle of each
+// pixel shows; plot/scene_raster.h), into an offscreen image at twice the panel's resolution
+// without antialiasing (separately antialiased neighbours would show seams), then scaled down
+// with a box filter into the panel: smooth edges, no seams. The cost is the triangles'
+// projection plus the pixels they cover, not a path fill per triangle. An image
 // rather than paths also keeps an SVG or PDF of a million-triangle scene small. The path is
 // drawn over it, never hidden.
 //
@@ -310,48 +314,61 @@ constexpr double kSceneSupersample = 2.0;
 
 SceneLayer renderSceneLayer(const PixelRect& panel, const PanelView& view, const PlotData& data) {
   if (data.input.objects.empty()) return SceneLayer(nullptr, cairo_surface_destroy);
-  struct Flat {
-    double depth;
-    std::array<glm::dvec2, 4> corners;  // a triangle, or a quadrilateral after near clipping
-    int cornerCount;
-    double grey;
+  const int w = std::max(1, static_cast<int>(std::ceil(panel.width * kSceneSupersample)));
+  const int h = std::max(1, static_cast<int>(std::ceil(panel.height * kSceneSupersample)));
+  SceneRaster raster(w, h);
+  // The layer's pixel of a panel point, and the depth key the raster orders by (affine in
+  // screen space: depth for parallel projection, -1 / depth for perspective).
+  const auto toLayer = [&](const glm::dvec2& q) {
+    return (q - glm::dvec2(panel.x, panel.y)) * kSceneSupersample;
   };
-  std::vector<Flat> flats;
-  size_t triangles = 0;
-  for (const PlotObject& object : data.input.objects) triangles += object.mesh->triangleCount();
-  flats.reserve(triangles);
+  const auto keyOf = [&](const glm::dvec3& p) {
+    const double d = view.depth(p);
+    return view.perspective ? -1.0 / d : d;
+  };
   for (size_t k = 0; k < data.input.objects.size(); ++k) {
     const geometry::TriangleMesh& mesh = *data.input.objects[k].mesh;
-    std::vector<std::optional<glm::dvec2>> pixels(mesh.positions.size());
+    struct Vertex {
+      glm::dvec2 pixel;
+      double key = 0.0;
+      bool drawable = false;
+    };
+    std::vector<Vertex> vertices(mesh.positions.size());
     for (size_t v = 0; v < mesh.positions.size(); ++v)
-      if (view.inFront(mesh.positions[v]) > 0.0) pixels[v] = view.project(mesh.positions[v]);
+      if (view.inFront(mesh.positions[v]) > 0.0)
+        if (const auto q = view.project(mesh.positions[v]))
+          vertices[v] = Vertex{toLayer(*q), keyOf(mesh.positions[v]), true};
     // Neighbouring objects alternate between two base greys, so they separate.
     const double base = k % 2 == 0 ? kSceneFill.x : kSceneFill.x - 0.06;
     for (const glm::uvec3& tri : mesh.triangles) {
       const glm::dvec3& pa = mesh.positions[tri.x];
       const glm::dvec3& pb = mesh.positions[tri.y];
       const glm::dvec3& pc = mesh.positions[tri.z];
-      Flat flat;
-      flat.cornerCount = 0;
-      if (pixels[tri.x] && pixels[tri.y] && pixels[tri.z]) {
-        flat.corners = {*pixels[tri.x], *pixels[tri.y], *pixels[tri.z], glm::dvec2(0.0)};
-        flat.cornerCount = 3;
+      std::array<glm::dvec2, 4> corners;
+      std::array<double, 4> keys;
+      int count = 0;
+      if (vertices[tri.x].drawable && vertices[tri.y].drawable && vertices[tri.z].drawable) {
+        for (unsigned v : {tri.x, tri.y, tri.z}) {
+          corners[size_t(count)] = vertices[v].pixel;
+          keys[size_t(count++)] = vertices[v].key;
+        }
       } else {
         // Across the near plane (a ground plane under the perspective camera): the part in
         // front, rather than nothing.
         for (const glm::dvec3& p : clipToFront({pa, pb, pc}, view))
-          if (const auto q = view.project(p); q && flat.cornerCount < 4)
-            flat.corners[size_t(flat.cornerCount++)] = *q;
-        if (flat.cornerCount < 3) continue;
+          if (const auto q = view.project(p); q && count < 4) {
+            corners[size_t(count)] = toLayer(*q);
+            keys[size_t(count++)] = keyOf(p);
+          }
+        if (count < 3) continue;
       }
-      // Outside the panel: nothing to paint.
-      glm::dvec2 lo = flat.corners[0], hi = flat.corners[0];
-      for (int c = 1; c < flat.cornerCount; ++c) {
-        lo = glm::min(lo, flat.corners[size_t(c)]);
-        hi = glm::max(hi, flat.corners[size_t(c)]);
+      // Outside the layer: nothing to paint.
+      glm::dvec2 lo = corners[0], hi = corners[0];
+      for (int c = 1; c < count; ++c) {
+        lo = glm::min(lo, corners[size_t(c)]);
+        hi = glm::max(hi, corners[size_t(c)]);
       }
-      if (hi.x < panel.x || lo.x > panel.right() || hi.y < panel.y || lo.y > panel.bottom())
-        continue;
+      if (hi.x < 0.0 || lo.x > w || hi.y < 0.0 || lo.y > h) continue;
       const glm::dvec3 centroid = (pa + pb + pc) / 3.0;
       const glm::dvec3 n = glm::cross(pb - pa, pc - pa);
       const double length = glm::length(n);
@@ -359,33 +376,18 @@ SceneLayer renderSceneLayer(const PixelRect& panel, const PanelView& view, const
       // darker, so shapes read.
       const double facing =
           length > 0.0 ? std::abs(glm::dot(n / length, view.towardViewer(centroid))) : 1.0;
-      flat.depth = view.depth(centroid);
-      flat.grey = base * (0.70 + 0.30 * facing);
-      flats.push_back(flat);
+      const double grey = base * (0.70 + 0.30 * facing);
+      raster.fill(corners.data(), keys.data(), count, glm::dvec3(grey, grey, grey + 0.01));
     }
   }
-  // Back to front, by sorting (depth, index) pairs rather than the triangles themselves.
-  std::vector<std::pair<double, std::uint32_t>> order(flats.size());
-  for (size_t k = 0; k < flats.size(); ++k) order[k] = {-flats[k].depth, std::uint32_t(k)};
-  std::sort(order.begin(), order.end());
-
-  const int w = std::max(1, static_cast<int>(std::ceil(panel.width * kSceneSupersample)));
-  const int h = std::max(1, static_cast<int>(std::ceil(panel.height * kSceneSupersample)));
   SceneLayer layer(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h), cairo_surface_destroy);
-  cairo_t* lc = cairo_create(layer.get());
-  cairo_set_antialias(lc, CAIRO_ANTIALIAS_NONE);
-  cairo_scale(lc, kSceneSupersample, kSceneSupersample);
-  cairo_translate(lc, -panel.x, -panel.y);
-  for (const auto& [negativeDepth, index] : order) {
-    const Flat& f = flats[index];
-    cairo_move_to(lc, f.corners[0].x, f.corners[0].y);
-    for (int k = 1; k < f.cornerCount; ++k)
-      cairo_line_to(lc, f.corners[size_t(k)].x, f.corners[size_t(k)].y);
-    cairo_close_path(lc);
-    setColor(lc, glm::dvec3(f.grey, f.grey, f.grey + 0.01));
-    cairo_fill(lc);
-  }
-  cairo_destroy(lc);
+  cairo_surface_flush(layer.get());
+  unsigned char* bytes = cairo_image_surface_get_data(layer.get());
+  const int stride = cairo_image_surface_get_stride(layer.get());
+  for (int y = 0; y < h; ++y)
+    std::memcpy(bytes + std::ptrdiff_t(y) * stride, raster.pixels().data() + std::size_t(y) * w,
+                std::size_t(w) * sizeof(std::uint32_t));
+  cairo_surface_mark_dirty(layer.get());
   return layer;
 }
 

@@ -8,6 +8,7 @@ if(FLYPATH_BUILD_TESTS)
       contact_sheet_test.cpp
       nice_ticks_test.cpp
       path_plot_test.cpp
+      scene_raster_test.cpp
       plot_layout_test.cpp
       plot_samples_test.cpp
       projection_test.cpp
