@@ -6,6 +6,8 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <vector>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -17,14 +19,24 @@ namespace flypath::sequence {
 
 namespace {
 
-std::uint64_t fnv1a(std::string_view bytes, std::uint64_t basis) {
-  std::uint64_t hash = basis;
+// Both FNV-1a streams of the fingerprint advanced over `bytes` in one pass (two independent
+// multiply chains, so the pair costs about what one does).
+void fnv1aPair(std::string_view bytes, std::uint64_t& a, std::uint64_t& b) {
   for (unsigned char c : bytes) {
-    hash ^= c;
-    hash *= 0x100000001b3ull;
+    a = (a ^ c) * 0x100000001b3ull;
+    b = (b ^ c) * 0x100000001b3ull;
   }
-  return hash;
 }
+
+std::string fingerprintText(std::uint64_t a, std::uint64_t b) {
+  char text[33];
+  std::snprintf(text, sizeof text, "%016llx%016llx", static_cast<unsigned long long>(a),
+                static_cast<unsigned long long>(b));
+  return text;
+}
+
+constexpr std::uint64_t kBasisA = 0xcbf29ce484222325ull;
+constexpr std::uint64_t kBasisB = 0x84222325cbf29ce4ull;
 
 using Pairs = std::vector<std::pair<std::string, std::string>>;
 
@@ -79,19 +91,23 @@ std::filesystem::path manifestPath(const std::filesystem::path& folder) {
 }  // namespace
 
 std::string fingerprint(std::string_view bytes) {
-  char text[33];
-  std::snprintf(text, sizeof text, "%016llx%016llx",
-                static_cast<unsigned long long>(fnv1a(bytes, 0xcbf29ce484222325ull)),
-                static_cast<unsigned long long>(fnv1a(bytes, 0x84222325cbf29ce4ull)));
-  return text;
+  std::uint64_t a = kBasisA, b = kBasisB;
+  fnv1aPair(bytes, a, b);
+  return fingerprintText(a, b);
 }
 
 std::string fileFingerprint(const std::filesystem::path& file) {
+  // In pieces: a mesh file of many megabytes is never held whole for this.
   std::ifstream in(file, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in && !in.eof()) throw IoError(SourceLoc{file.string(), 0, 0}, "cannot read the file");
-  return fingerprint(bytes.str());
+  if (!in) throw IoError(SourceLoc{file.string(), 0, 0}, "cannot read the file");
+  std::uint64_t a = kBasisA, b = kBasisB;
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), std::streamsize(buffer.size()));
+    fnv1aPair(std::string_view(buffer.data(), std::size_t(in.gcount())), a, b);
+  }
+  if (in.bad()) throw IoError(SourceLoc{file.string(), 0, 0}, "cannot read the file");
+  return fingerprintText(a, b);
 }
 
 std::string manifestText(const RenderManifest& manifest) {

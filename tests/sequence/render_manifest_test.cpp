@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "sequence_test_support.h"
 
 namespace flypath::sequence {
@@ -58,6 +59,19 @@ TEST(Fingerprint, Is32HexDigitsAndTellsBytesApart) {
   EXPECT_EQ(fingerprint("").substr(0, 16), "cbf29ce484222325");
   // FNV-1a 64 of "a" (the published test vector).
   EXPECT_EQ(fingerprint("a").substr(0, 16), "af63dc4c8601ec8c");
+}
+
+// A file is read in pieces (1 MB), and its fingerprint is that of its whole contents.
+TEST(Fingerprint, OfAFileIsOfItsBytesWhateverItsSize) {
+  const fs::path file = fs::temp_directory_path() / "flypath_fingerprint_test.bin";
+  for (std::size_t size : {std::size_t(0), std::size_t(1) << 20, (std::size_t(5) << 20) + 7}) {
+    std::string bytes(size, '\0');
+    for (std::size_t i = 0; i < size; ++i) bytes[i] = char((i * 2654435761u) >> 13);
+    std::ofstream(file, std::ios::binary) << bytes;
+    EXPECT_EQ(fileFingerprint(file), fingerprint(bytes)) << size;
+  }
+  fs::remove(file);
+  EXPECT_THROW(fileFingerprint(file), IoError);
 }
 
 TEST(ManifestChanges, NamesEveryChangedSettingWithOldAndNewValue) {
