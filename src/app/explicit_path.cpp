@@ -86,6 +86,12 @@ std::string explicitPathYaml(const path::CameraPath& path, const std::string& pa
   } else {
     text += "  look: velocity\n";
   }
+  if (path.camera.apertureRadius.animated() || path.camera.apertureRadius.maxValue() != 0.0)
+    text += "  aperture: " + trackYaml(path.camera.apertureRadius) + "\n";
+  if (path.camera.focusDistance)
+    text += "  focus: " + trackYaml(*path.camera.focusDistance) + "\n";
+  else if (path.camera.focusAt)
+    text += "  focus: {at: " + vec(*path.camera.focusAt) + "}\n";
   return text;
 }
 

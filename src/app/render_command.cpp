@@ -28,6 +28,7 @@
 #include "parse/path_loader.h"
 #include "parse/scene_loader.h"
 #include "path/frame_sampler.h"
+#include "path/path_cameras.h"
 #include "render/renderer.h"
 #include "sequence/frame_list.h"
 #include "sequence/frame_pattern.h"
@@ -157,7 +158,9 @@ void runRender(RenderCommandOptions options) {
   const std::optional<ExposureSetting> exposureOption = parseExposureOption(options.exposure);
 
   const path::CameraPath cameraPath = parse::loadCameraPath(options.pathFile);
-  const path::SampledPath sampled = path::samplePath(cameraPath);
+  // Every frame's camera, and the cameras between frames for motion blur.
+  const path::PathCameras pathCameras(cameraPath);
+  const path::SampledPath& sampled = pathCameras.sampled();
   std::vector<int> frames =
       options.frames.empty() ? sequence::allFrames(sampled.summary.frameCount)
                              : sequence::parseFrameList(options.frames, sampled.summary.frameCount);
@@ -326,7 +329,10 @@ void runRender(RenderCommandOptions options) {
     render::Film film;
     progress.begin(camera.frame);
     try {
-      film = renderer.renderFrame(camera, camera.fovYDegrees, camera.frame);
+      // With render.shutter the exact cameras of the path across the shutter interval.
+      renderer.renderFrame(pathCameras.shutterCameras(camera.frame, description.render.shutter,
+                                                      render::kShutterInstants),
+                           camera.frame, film);
     } catch (const render::RenderCancelled&) {
       progress.end();
       abandoned = camera.frame;

@@ -61,6 +61,10 @@ void writeSampleJson(std::ostream& out, const path::SampledPath& sampled,
                                     {"speed", f.speed},
                                     {"fov", f.fovYDegrees},
                                     {"roll", f.rollDegrees}};
+    if (f.apertureRadius > 0.0 || f.focusDistance > 0.0) {
+      frame["aperture"] = f.apertureRadius;
+      frame["focus"] = f.focusDistance;
+    }
     if (f.target) {
       frame["tx"] = f.target->x;
       frame["ty"] = f.target->y;
@@ -122,6 +126,13 @@ std::string describeSummary(const path::SampledPath& sampled, const path::Camera
                                         path.camera.lookAt->y, path.camera.lookAt->z)
                           : std::string("looking along the velocity"),
                       range(path.camera.rollDegrees));
+  if (path.camera.apertureRadius.maxValue() > 0.0)
+    text += fmt::format(
+        "  lens       aperture {} units, focus {}\n", range(path.camera.apertureRadius),
+        path.camera.focusDistance ? range(*path.camera.focusDistance) + " units"
+        : path.camera.focusAt     ? fmt::format("at [{:g}, {:g}, {:g}]", path.camera.focusAt->x,
+                                                path.camera.focusAt->y, path.camera.focusAt->z)
+                                  : std::string("on the look-at point"));
   text += fmt::format("  fallbacks  vanishing velocity: {}; near-vertical gaze: {}\n",
                       frameList(s.velocityFallbackFrames), frameList(s.nearVerticalFrames));
   text += fmt::format("  gaze jumps {} (turns of more than {:g} degrees in one frame)\n",

@@ -19,12 +19,13 @@ using spline::numberText;
 
 constexpr std::string_view kPathKeys[] = {"fps",    "duration", "frames", "curve",
                                           "timing", "easing",   "camera", "description"};
-constexpr std::string_view kCameraKeys[] = {"fov", "up", "look", "roll"};
+constexpr std::string_view kCameraKeys[] = {"fov", "up", "look", "roll", "aperture", "focus"};
 // Section keys written at the top level by mistake.
 constexpr std::string_view kNestedKeys[] = {
-    "curve.type",  "curve.order",  "curve.knots",    "curve.points", "curve.weights",
-    "curve.times", "curve.closed", "curve.tangents", "curve.center", "curve.radius",
-    "camera.fov",  "camera.up",    "camera.look",    "camera.roll"};
+    "curve.type",    "curve.order",  "curve.knots",     "curve.points",
+    "curve.weights", "curve.times",  "curve.closed",    "curve.tangents",
+    "curve.center",  "curve.radius", "camera.fov",      "camera.up",
+    "camera.look",   "camera.roll",  "camera.aperture", "camera.focus"};
 
 // Every key any curve type takes; each type's entry below says which are its own.
 constexpr std::string_view kAllCurveKeys[] = {
@@ -640,6 +641,53 @@ std::optional<path::Track> readTrack(YamlDocument& doc, const YAML::Node& node,
   return path::Track(std::move(keys));
 }
 
+// camera.aperture (the thin lens's radius, a number or keys) and camera.focus (a distance
+// along the gaze, keys, or {at: [x, y, z]}); an open lens needs something to focus on.
+void parseLens(YamlDocument& doc, const MapReader& reader, path::CameraSettings& camera,
+               path::CameraPathSource& source) {
+  std::optional<YAML::Node> apertureNode;
+  if (reader.has("aperture")) {
+    apertureNode = reader.get("aperture");
+    source.focus = doc.locate(*apertureNode);
+    const std::optional<path::Track> aperture =
+        readTrack(doc, *apertureNode, "camera.aperture", [](double radius) {
+          return radius >= 0.0 ? std::string()
+                               : std::string(
+                                     "is negative; the aperture is the lens radius in scene "
+                                     "units, >= 0 (0: a pinhole camera, everything sharp)");
+        });
+    if (aperture) camera.apertureRadius = *aperture;
+  }
+  bool focusGiven = false;
+  if (reader.has("focus")) {
+    const YAML::Node focus = reader.get("focus");
+    source.focus = doc.locate(focus);
+    focusGiven = true;
+    if (focus.IsMap()) {
+      MapReader focusReader(doc, focus, "camera.focus", {"at"});
+      // An unknown key is error enough; only an empty map misses 'at'.
+      if (focusReader.has("at"))
+        camera.focusAt = readVec3(doc, focusReader.get("at"), "camera.focus.at");
+      else if (focus.size() == 0)
+        focusReader.require("at");
+    } else {
+      camera.focusDistance = readTrack(doc, focus, "camera.focus", [](double distance) {
+        return distance > 0.0 ? std::string()
+                              : std::string(
+                                    "is not in front of the camera; the focus distance is "
+                                    "in scene units along the gaze, > 0");
+      });
+    }
+  }
+  const bool looksAtPoint =
+      camera.lookAt || camera.target || (reader.has("look") && !reader.get("look").IsScalar());
+  if (apertureNode && !focusGiven && !looksAtPoint && camera.apertureRadius.maxValue() > 0.0)
+    doc.error(*apertureNode,
+              "camera.aperture opens the lens but nothing says where it focuses; give "
+              "camera.focus (a distance along the gaze, keys [{time, value}], or {at: [x, y, "
+              "z]}), or a look-at point (camera.look) to focus on");
+}
+
 void parseCamera(YamlDocument& doc, const YAML::Node& node, path::CameraSettings& camera,
                  path::CameraPathSource& source, path::Timing timing) {
   MapReader reader(doc, node, "camera", kCameraKeys);
@@ -699,6 +747,7 @@ void parseCamera(YamlDocument& doc, const YAML::Node& node, path::CameraSettings
       doc.error(look, "camera.look must be 'velocity', {at: [x, y, z]} or {curve: {...}}");
     }
   }
+  parseLens(doc, reader, camera, source);
 }
 
 // The frame count from `duration` or `frames`, or from the last of the curve's times; a

@@ -15,8 +15,9 @@ namespace {
 constexpr std::string_view kSceneKeys[] = {"description", "render",      "materials",
                                            "lights",      "environment", "objects"};
 constexpr std::string_view kEnvironmentKeys[] = {"color", "file", "intensity", "rotation"};
-constexpr std::string_view kRenderKeys[] = {"width",      "height", "spp",       "max_bounces",
-                                            "background", "seed",   "seed_mode", "exposure"};
+constexpr std::string_view kRenderKeys[] = {"width",       "height",     "spp",
+                                            "max_bounces", "background", "seed",
+                                            "seed_mode",   "exposure",   "shutter"};
 constexpr std::string_view kMaterialKeys[] = {"color", "roughness", "metallic", "emission"};
 constexpr std::string_view kSunKeys[] = {"type", "direction", "color", "intensity", "angle"};
 constexpr std::string_view kPointKeys[] = {"type", "position", "color", "intensity"};
@@ -66,6 +67,11 @@ void parseRender(YamlDocument& doc, const YAML::Node& node, scene::RenderSetting
             readChoice(doc, reader.get("seed_mode"), "render.seed_mode", {"animated", "fixed"}))
       render.seedMode = *v == "fixed" ? scene::RenderSettings::SeedMode::Fixed
                                       : scene::RenderSettings::SeedMode::Animated;
+  if (reader.has("shutter"))
+    if (auto v = readNumberIn(doc, reader.get("shutter"), "render.shutter", 0, 1, false,
+                              "the shutter is open a fraction of the frame interval, from 0 "
+                              "(no motion blur) to 1"))
+      render.shutter = *v;
   if (reader.has("exposure")) readExposure(doc, reader.get("exposure"), render);
 }
 

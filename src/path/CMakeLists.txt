@@ -4,6 +4,7 @@ add_library(flypath_path
   camera_path.cpp
   track.cpp
   frame_sampler.cpp
+  path_cameras.cpp
   path_curve.cpp
   up_vector.cpp)
 target_include_directories(flypath_path PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -20,6 +20,11 @@ struct CameraFrame {
   double speed = 0.0;                // |dp/dtime|, scene units per second
   double fovYDegrees = 50.0;         // vertical field of view at this frame, edge to edge
   double rollDegrees = 0.0;          // the roll applied to `up`, about the gaze (banks right)
+  // The thin lens at this time: its radius in scene units (0: a pinhole) and the distance of
+  // the plane in focus along the gaze (> 0 whenever the radius is; 0 when nothing says where
+  // a pinhole camera would focus).
+  double apertureRadius = 0.0;
+  double focusDistance = 0.0;
   // The look-at point at this frame: the fixed camera.look.at, or the moving target's position.
   std::optional<glm::dvec3> target;
   // The camera reached its moving target here (zero distance): the gaze is the velocity's.

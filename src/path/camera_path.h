@@ -60,6 +60,13 @@ struct CameraSettings {
   std::optional<glm::dvec3> lookAt;   // look at this point instead of along the velocity
   std::optional<LookTarget> target;   // or at this moving point
   Track rollDegrees{0.0};             // about the gaze; positive banks right
+  // Depth of field: a thin lens of this radius in scene units over time (0: a pinhole, every
+  // depth sharp), focused at `focusDistance` along the gaze over time, or on the fixed point
+  // `focusAt`, or, with neither, on the look-at point (lookAt or target). The loader insists
+  // on one of these three when the aperture is ever above 0.
+  Track apertureRadius{0.0};
+  std::optional<Track> focusDistance;
+  std::optional<glm::dvec3> focusAt;
 };
 
 // Where the values that a later, semantic check may object to came from.
@@ -67,6 +74,7 @@ struct CameraPathSource {
   SourceLoc file;    // the file itself (line 0)
   SourceLoc curve;   // curve.points
   SourceLoc lookAt;  // camera.look.at (or camera.look.curve)
+  SourceLoc focus;   // camera.focus (or, without it, camera.aperture)
 };
 
 struct CameraPath {

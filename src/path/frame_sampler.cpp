@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "path/camera_rules.h"
 #include "path/up_vector.h"
 #include "spline/number_text.h"
 #include "spline/numeric_range.h"
@@ -16,17 +17,6 @@
 namespace flypath::path {
 
 namespace {
-
-// The largest distance between control points: the curve's scale, for relative thresholds.
-double controlExtent(const std::vector<glm::dvec3>& points) {
-  glm::dvec3 lo = points.front();
-  glm::dvec3 hi = points.front();
-  for (const glm::dvec3& p : points) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  return glm::length(hi - lo);
-}
 
 // The unit direction of the first derivative of order >= 1 that does not vanish at t, taken
 // on the polynomial piece on `side` (+1 right, -1 left) of t; nothing if all vanish there.
@@ -80,6 +70,7 @@ void distributeHolonomy(const CameraPath& path, const spline::ArcLengthTable& ar
   up = carryUp(endGaze, up, firstGaze);
   const double angle = angleAbout(firstGaze, up, frames.front().up);
   if (std::abs(angle) < 1e-15) return;
+  result.loopTurnRadians = angle;
   const double frameCount = static_cast<double>(frames.size());
   for (CameraFrame& frame : frames) {
     const double turn = angle * frame.frame / frameCount * 180.0 / std::numbers::pi;
@@ -88,6 +79,16 @@ void distributeHolonomy(const CameraPath& path, const spline::ArcLengthTable& ar
 }
 
 }  // namespace
+
+double controlExtent(const std::vector<glm::dvec3>& points) {
+  glm::dvec3 lo = points.front();
+  glm::dvec3 hi = points.front();
+  for (const glm::dvec3& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  return glm::length(hi - lo);
+}
 
 PathMotion motionAlong(const PathCurve& curve, const spline::ArcLengthTable& arcLength,
                        const CurveTravel& travel, Timing timing, Easing easing,
@@ -127,6 +128,89 @@ PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLen
                      path.durationSeconds(), timeSeconds, derivCount, spanHint);
 }
 
+void placeCamera(const CameraRuleContext& context, double timeSeconds,
+                 const glm::dvec3* previousGaze, CameraFrame& frame, int* spanHint,
+                 int* targetSpanHint) {
+  const CameraPath& path = context.path;
+  const PathCurve& curve = path.curve;
+  const spline::ParamRange domain = curve.domain();
+  const std::optional<LookTarget>& target = path.camera.target;
+  const double extent = context.extent;
+  const double speedScale = context.speedScale;
+  const double time = std::clamp(timeSeconds, 0.0, path.durationSeconds());
+  const PathMotion motion = motionAt(path, context.arcLength, time, 1, spanHint);
+  frame.t = motion.t;
+  frame.s = motion.s;
+  frame.speed = motion.speed;
+  const spline::CurveDerivatives& d = motion.curve;
+  frame.position = d.position;
+  const double curveSpeed = glm::length(d.first);  // |dp/dt|
+
+  if (target) {
+    const PathMotion at =
+        motionAlong(target->curve, *context.targetArcLength, target->travel, path.timing,
+                    path.easing, path.durationSeconds(), time, 1, targetSpanHint);
+    frame.target = at.curve.position;
+  } else if (path.camera.lookAt) {
+    frame.target = *path.camera.lookAt;
+  }
+  const glm::dvec3 toTarget = frame.target ? *frame.target - frame.position : glm::dvec3(0.0);
+  const bool targetReached = target && !(glm::length(toTarget) > 1e-9 * std::max(extent, 1.0));
+  frame.targetReached = targetReached;
+  frame.velocityFallback = false;
+  if (frame.target && !targetReached) {
+    if (!(glm::length(toTarget) > 1e-9 * std::max(extent, 1.0)))
+      throw Error(path.source.lookAt,
+                  "camera.look.at is on the path: the camera reaches it at frame " +
+                      std::to_string(frame.frame) + " (t = " + spline::numberText(frame.t) +
+                      "); the look-at point must stay away from the camera");
+    frame.gaze = glm::normalize(toTarget);
+  } else if (curveSpeed > 1e-9 * speedScale) {
+    frame.gaze = d.first / curveSpeed;
+  } else {
+    frame.velocityFallback = true;
+    const double side = frame.t >= domain.end ? -1.0 : 1.0;
+    std::optional<glm::dvec3> direction = limitDirection(curve, frame.t, side, speedScale);
+    if (!direction) direction = limitDirection(curve, frame.t, -side, speedScale);
+    if (direction) {
+      frame.gaze = *direction;
+    } else if (previousGaze) {
+      frame.gaze = *previousGaze;
+    } else {
+      // Standing still at the start: look where the camera first moves.
+      const int steps = 1024;
+      for (int j = 1; j <= steps; ++j) {
+        const double probe = domain.begin + domain.length() * j / steps;
+        const glm::dvec3 velocity = curve.evaluate(probe, 1).first;
+        if (glm::length(velocity) > 1e-9 * speedScale) {
+          frame.gaze = glm::normalize(velocity);
+          break;
+        }
+      }
+    }
+  }
+}
+
+void setLens(const CameraPath& path, double timeSeconds, CameraFrame& frame) {
+  const CameraSettings& camera = path.camera;
+  frame.apertureRadius = camera.apertureRadius.valueAt(timeSeconds);
+  const std::optional<glm::dvec3> point = camera.focusAt ? camera.focusAt : frame.target;
+  if (camera.focusDistance)
+    frame.focusDistance = camera.focusDistance->valueAt(timeSeconds);
+  else if (point)
+    frame.focusDistance = glm::dot(*point - frame.position, frame.gaze);
+  else
+    frame.focusDistance = 0.0;
+  if (frame.apertureRadius > 0.0 && !(frame.focusDistance > 0.0))
+    throw Error(path.source.focus,
+                std::string(camera.focusAt ? "camera.focus.at" : "the look-at point") +
+                    " is not in front of the camera at frame " + std::to_string(frame.frame) +
+                    " (time " + spline::numberText(timeSeconds) + " s, depth " +
+                    spline::numberText(frame.focusDistance) +
+                    " along the gaze), so the lens cannot focus on it; the plane in focus must "
+                    "lie in front of the camera");
+}
+
 SampledPath samplePath(const CameraPath& path) {
   const PathCurve& curve = path.curve;
   // Numbers that would overflow or have no digits left are reported at the points, with the
@@ -163,66 +247,15 @@ SampledPath samplePath(const CameraPath& path) {
   glm::dvec3 previousGaze(0.0);
   glm::dvec3 previousUp(0.0);  // before roll
 
+  const CameraRuleContext rules{path, arcLength, targetArcLength, extent, speedScale};
   for (int f = 0; f < frameCount; ++f) {
     CameraFrame frame;
     frame.frame = f;
     frame.timeSeconds = f / path.fps;
     // The last frame of an open path is exactly the end of the curve.
     const double time = (f == frameCount - 1 && !path.closed()) ? duration : f / path.fps;
-    const PathMotion motion = motionAt(path, arcLength, time, 1, &spanHint);
-    frame.t = motion.t;
-    frame.s = motion.s;
-    frame.speed = motion.speed;
-    const spline::CurveDerivatives& d = motion.curve;
-    frame.position = d.position;
-    const double curveSpeed = glm::length(d.first);  // |dp/dt|
-
-    // Gaze.
-    if (target) {
-      const PathMotion at =
-          motionAlong(target->curve, *targetArcLength, target->travel, path.timing, path.easing,
-                      duration, time, 1, &targetSpanHint);
-      frame.target = at.curve.position;
-    } else if (path.camera.lookAt) {
-      frame.target = *path.camera.lookAt;
-    }
-    const glm::dvec3 toTarget = frame.target ? *frame.target - frame.position : glm::dvec3(0.0);
-    const bool targetReached = target && !(glm::length(toTarget) > 1e-9 * std::max(extent, 1.0));
-    if (targetReached) {
-      frame.targetReached = true;
-      result.summary.targetReachedFrames.push_back(f);
-    }
-    if (frame.target && !targetReached) {
-      if (!(glm::length(toTarget) > 1e-9 * std::max(extent, 1.0)))
-        throw Error(path.source.lookAt,
-                    "camera.look.at is on the path: the camera reaches it at frame " +
-                        std::to_string(f) + " (t = " + spline::numberText(frame.t) +
-                        "); the look-at point must stay away from the camera");
-      frame.gaze = glm::normalize(toTarget);
-    } else if (curveSpeed > 1e-9 * speedScale) {
-      frame.gaze = d.first / curveSpeed;
-    } else {
-      frame.velocityFallback = true;
-      const double side = frame.t >= domain.end ? -1.0 : 1.0;
-      std::optional<glm::dvec3> direction = limitDirection(curve, frame.t, side, speedScale);
-      if (!direction) direction = limitDirection(curve, frame.t, -side, speedScale);
-      if (direction) {
-        frame.gaze = *direction;
-      } else if (f > 0) {
-        frame.gaze = previousGaze;
-      } else {
-        // Standing still at the start: look where the camera first moves.
-        const int steps = 1024;
-        for (int j = 1; j <= steps; ++j) {
-          const double probe = domain.begin + domain.length() * j / steps;
-          const glm::dvec3 velocity = curve.evaluate(probe, 1).first;
-          if (glm::length(velocity) > 1e-9 * speedScale) {
-            frame.gaze = glm::normalize(velocity);
-            break;
-          }
-        }
-      }
-    }
+    placeCamera(rules, time, f > 0 ? &previousGaze : nullptr, frame, &spanHint, &targetSpanHint);
+    if (frame.targetReached) result.summary.targetReachedFrames.push_back(f);
 
     // Up: carried from the previous frame, then levelled where that is well defined. Where the
     // gaze turns by more than 90 degrees from one frame to the next (a cusp: the motion
@@ -242,6 +275,7 @@ SampledPath samplePath(const CameraPath& path) {
     frame.up = up;  // before the loop's correction and the roll (applied below)
     frame.fovYDegrees = path.camera.fovYDegrees.valueAt(frame.timeSeconds);
     frame.rollDegrees = path.camera.rollDegrees.valueAt(frame.timeSeconds);
+    result.levelledUps.push_back(up);
 
     if (frame.velocityFallback) result.summary.velocityFallbackFrames.push_back(f);
     if (frame.nearVertical) result.summary.nearVerticalFrames.push_back(f);
@@ -253,6 +287,7 @@ SampledPath samplePath(const CameraPath& path) {
   for (CameraFrame& frame : result.frames) {
     frame.up = applyRoll(frame.gaze, frame.up, frame.rollDegrees);
     frame.right = glm::cross(frame.gaze, frame.up);
+    setLens(path, frame.timeSeconds, frame);
   }
 
   PathSummary& summary = result.summary;

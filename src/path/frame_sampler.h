@@ -35,6 +35,11 @@ inline constexpr double kGazeJumpDegrees = 45.0;
 struct SampledPath {
   std::vector<CameraFrame> frames;  // every frame, 0 ... frameCount-1
   PathSummary summary;
+  // What the up vector carries from frame to frame, for the cameras between frames
+  // (path_cameras.h): each frame's up before the loop's correction and the roll, and, on a
+  // closed loop, the angle about the gaze spread over the frames (frame f turned by f/N of it).
+  std::vector<glm::dvec3> levelledUps;
+  double loopTurnRadians = 0.0;
 };
 
 // Where a traveller on `curve` is at `timeSeconds` (clamped to [0, durationSeconds]). With
@@ -89,7 +94,8 @@ PathMotion motionAt(const CameraPath& path, const spline::ArcLengthTable& arcLen
 // times). Where the camera reaches a moving target the gaze is the velocity's and the frame is
 // listed in the summary.
 //
-// The field of view is camera.fov at the frame's time.
+// The field of view is camera.fov at the frame's time, and the lens camera.aperture and
+// camera.focus (camera_rules.h, setLens).
 //
 // Throws Error (located at path.source) when the curve has zero length or the camera reaches
 // its fixed look-at point.

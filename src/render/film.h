@@ -19,6 +19,18 @@ struct Film {
   int height = 0;
   std::vector<float> rgba;  // 4 * width * height floats
 
+  // AOVs (RenderOptions::aovs), empty unless asked for; row by row like rgba, one value per
+  // pixel for depth and three (x y z, r g b) for normal and albedo. depth: the camera-space
+  // depth along the gaze of the nearest first hit among the pixel's camera rays (+inf where
+  // none hits; the nearest rather than a mean, which would invent depths between objects at
+  // their edges); normal: the world-space shading normal of the first hits, facing the
+  // camera, averaged over the hits and normalized (0 where none hits); albedo: the first
+  // hit's base colour (textured), the mean over all the pixel's camera rays (misses count as
+  // black, like associated alpha).
+  std::vector<float> depth;
+  std::vector<float> normal;
+  std::vector<float> albedo;
+
   Film() = default;
   Film(int width, int height)
       : width(width), height(height), rgba(4 * std::size_t(width) * std::size_t(height), 0.0f) {}

@@ -77,7 +77,10 @@ PathTracer::PathTracer(const SceneContext& scene)
     : scene_(scene),
       paths_(kTileSize * kTileSize),
       sumRadiance_(kTileSize * kTileSize),
-      sumCoverage_(kTileSize * kTileSize) {
+      sumCoverage_(kTileSize * kTileSize),
+      minDepth_(kTileSize * kTileSize),
+      sumNormal_(kTileSize * kTileSize),
+      sumAlbedo_(kTileSize * kTileSize) {
   active_.reserve(kTileSize * kTileSize);
   continuing_.reserve(kTileSize * kTileSize);
   shadowRays_.reserve(std::size_t(kTileSize * kTileSize) *
@@ -89,6 +92,12 @@ void PathTracer::renderTile(const FrameContext& frame, int x0, int y0, int x1, i
   using Clock = std::chrono::steady_clock;
   std::fill(sumRadiance_.begin(), sumRadiance_.end(), glm::vec3(0.0f));
   std::fill(sumCoverage_.begin(), sumCoverage_.end(), 0.0f);
+  const bool aovs = frame.aovs.any();
+  if (aovs) {
+    std::fill(minDepth_.begin(), minDepth_.end(), kInfinity);
+    std::fill(sumNormal_.begin(), sumNormal_.end(), glm::dvec3(0.0));
+    std::fill(sumAlbedo_.begin(), sumAlbedo_.end(), glm::dvec3(0.0));
+  }
   rays_ = RayCounts{};
 
   // Phase times from a handful of clock reads per wave: cheap next to 256 paths' work.
@@ -122,6 +131,11 @@ void PathTracer::renderTile(const FrameContext& frame, int x0, int y0, int x1, i
       else
         ++rays_.droppedSamples;  // a numerical accident must not spread as NaN
       sumCoverage_[i] += path.cameraHit || !frame.transparentBackground ? 1.0f : 0.0f;
+      if (aovs && path.aovHit) {
+        minDepth_[i] = std::min(minDepth_[i], path.aovDepth);
+        sumNormal_[i] += glm::dvec3(path.aovNormal);
+        sumAlbedo_[i] += glm::dvec3(path.aovAlbedo);
+      }
     }
   }
 
@@ -134,6 +148,17 @@ void PathTracer::renderTile(const FrameContext& frame, int x0, int y0, int x1, i
       out[1] = sumRadiance_[i].y * scale;
       out[2] = sumRadiance_[i].z * scale;
       out[3] = sumCoverage_[i] * scale;
+      if (!aovs) continue;
+      const std::size_t p = std::size_t(y) * std::size_t(frame.width) + std::size_t(x);
+      if (frame.aovs.depth) film.depth[p] = minDepth_[i];
+      if (frame.aovs.normal) {
+        const double length = glm::length(sumNormal_[i]);
+        const glm::dvec3 n = length > 0.0 ? sumNormal_[i] / length : glm::dvec3(0.0);
+        for (int c = 0; c < 3; ++c) film.normal[3 * p + c] = float(n[c]);
+      }
+      if (frame.aovs.albedo)
+        for (int c = 0; c < 3; ++c)
+          film.albedo[3 * p + c] = float(sumAlbedo_[i][c] / double(frame.samplesPerPixel));
     }
   lap(stats.seconds.shading);
   stats.rays += rays_;
@@ -146,7 +171,7 @@ void PathTracer::traceCameraRays(const FrameContext& frame, int sample, int x0, 
   RTCIntersectContext context = makeContext(RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[16];
-  const PinholeCamera::RayBasis& cam = frame.camera;
+  const PinholeCamera::RayBasis& first = frame.cameras[0].pinhole;
   active_.clear();
   for (Path& path : paths_) path.inside = false;
 
@@ -159,7 +184,7 @@ void PathTracer::traceCameraRays(const FrameContext& frame, int sample, int x0, 
         packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
         packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
         if (x >= x1 || y >= y1) {
-          setRay(packet.ray, lane, cam.origin, cam.topLeft, 0.0f);
+          setRay(packet.ray, lane, first.origin, first.topLeft, 0.0f);
           continue;
         }
         Path& path = paths_[(y - y0) * kTileSize + (x - x0)];
@@ -168,14 +193,37 @@ void PathTracer::traceCameraRays(const FrameContext& frame, int sample, int x0, 
                          std::uint32_t(sample));
         float jx, jy;
         path.random.get2D(Dimension::PixelJitter, 0, 0, jx, jy);
+        // The instant of the shutter (only drawn when it is open) and the point on the lens
+        // (only when there is one): a closed shutter and a pinhole draw nothing more, so
+        // their frames are those of the pinhole camera exactly.
+        const LensCamera* camera = frame.cameras;
+        if (frame.cameraCount > 1) {
+          const float time = path.random.get1D(Dimension::ShutterTime, 0);
+          camera += std::min(int(time * float(frame.cameraCount)), frame.cameraCount - 1);
+        }
+        const PinholeCamera::RayBasis& cam = camera->pinhole;
         path.origin = cam.origin;
-        path.direction =
-            glm::normalize(cam.topLeft + (float(x) + jx) * cam.stepX + (float(y) + jy) * cam.stepY);
+        const glm::vec3 pinholeDirection =
+            cam.topLeft + (float(x) + jx) * cam.stepX + (float(y) + jy) * cam.stepY;
+        if (camera->pinholeOnly) {
+          path.direction = glm::normalize(pinholeDirection);
+        } else {
+          // Thin lens: from a point on the lens disc to where the pinhole ray meets the plane
+          // in focus (the pinhole direction's gaze component is 1).
+          float lu, lv;
+          path.random.get2D(Dimension::LensPosition, 0, 0, lu, lv);
+          const glm::vec2 disc = sampleUniformDisk(lu, lv);
+          const glm::vec3 offset = disc.x * camera->lensRight + disc.y * camera->lensUp;
+          path.origin = cam.origin + offset;
+          path.direction = glm::normalize(camera->focusDistance * pinholeDirection - offset);
+        }
         path.throughput = glm::vec3(1.0f);
         path.radiance = glm::vec3(0.0f);
         path.bsdfPdf = 0.0f;
         path.travelled = 0.0f;
         path.inside = true;
+        path.cameraGaze = camera->gaze;
+        path.aovHit = false;
         setRay(packet.ray, lane, path.origin, path.direction, kInfinity);
         valid[lane] = -1;
         any = true;
@@ -271,6 +319,14 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
       base = &textured;
     }
     const ShadingMaterial& material = *base;
+    if (bounce == 0 && frame.aovs.any()) {
+      // The camera ray's first hit. Its depth along the gaze: the lens point lies in the
+      // camera plane, so t times the direction's gaze component.
+      path.aovHit = true;
+      path.aovDepth = path.t * glm::dot(path.direction, path.cameraGaze);
+      path.aovNormal = s.ns;
+      path.aovAlbedo = material.color;
+    }
 
     // Emission, weighted against the emitter sample of the previous vertex.
     if (material.emits) {

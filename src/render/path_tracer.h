@@ -33,9 +33,10 @@
 #include "render/embree_scene.h"
 #include "render/environment_light.h"
 #include "render/film.h"
+#include "render/lens_camera.h"
 #include "render/light_sampling.h"
 #include "render/material_bsdf.h"
-#include "render/pinhole_camera.h"
+#include "render/render_options.h"
 #include "render/sampler.h"
 
 namespace flypath::render {
@@ -58,7 +59,10 @@ struct SceneContext {
 
 // What one frame adds.
 struct FrameContext {
-  PinholeCamera::RayBasis camera;
+  // The camera at each instant of the shutter (one when it is closed); a camera ray takes the
+  // instant its hashed time falls in (lens_camera.h).
+  const LensCamera* cameras = nullptr;
+  int cameraCount = 0;
   int width = 0;
   int height = 0;
   int samplesPerPixel = 1;
@@ -69,6 +73,7 @@ struct FrameContext {
   // The angle one pixel spans at the image centre (radians), 2 tan(fovY / 2) / height: the
   // spread of the ray cone that sets texture footprints.
   float pixelSpread = 0.0f;
+  Aovs aovs;  // the first-hit passes to record (film.h)
 };
 
 // What rendering tiles cost; summed over the tiles of a frame.
@@ -104,6 +109,12 @@ class PathTracer {
     glm::vec3 ng{0.0f};  // Embree's unnormalized geometric normal
     bool cameraHit = false;
     bool inside = false;  // the pixel lies in the image
+    // The camera ray's gaze (its shutter instant's) and the AOVs of its first hit.
+    glm::vec3 cameraGaze{0.0f};
+    bool aovHit = false;
+    float aovDepth = 0.0f;
+    glm::vec3 aovNormal{0.0f};
+    glm::vec3 aovAlbedo{0.0f};
   };
 
   struct ShadowRay {
@@ -134,6 +145,11 @@ class PathTracer {
   std::vector<ShadowRay> shadowRays_;
   std::vector<glm::vec3> sumRadiance_;  // per pixel of the tile, over its samples
   std::vector<float> sumCoverage_;
+  // AOVs per pixel of the tile: the nearest depth, and sums in double (exact for equal
+  // values, so a flat surface's normal and colour come out exactly).
+  std::vector<float> minDepth_;
+  std::vector<glm::dvec3> sumNormal_;
+  std::vector<glm::dvec3> sumAlbedo_;
   RayCounts rays_;
 };
 

@@ -23,6 +23,10 @@ class PinholeCamera {
   // The unit direction of the ray through film point (fx, fy), in world space.
   glm::dvec3 direction(double fx, double fy) const;
   glm::dvec3 position() const { return position_; }
+  // The camera's orthonormal axes (re-orthonormalized from the frame's).
+  glm::dvec3 gaze() const { return gaze_; }
+  glm::dvec3 right() const { return right_; }
+  glm::dvec3 up() const { return up_; }
 
   // The film point where `world` appears, or nothing when it lies on or behind the camera
   // plane. Inverse of direction(): project(position() + d * direction(fx, fy)) = (fx, fy).

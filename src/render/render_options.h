@@ -18,6 +18,14 @@ namespace flypath::render {
 // frames).
 using SeedMode = scene::RenderSettings::SeedMode;
 
+// The AOVs a render adds to its films (render --aovs; film.h says what each holds).
+struct Aovs {
+  bool depth = false;
+  bool normal = false;
+  bool albedo = false;
+  bool any() const { return depth || normal || albedo; }
+};
+
 struct RenderOptions {
   std::optional<int> samplesPerPixel;  // >= 1; default scene.render.samplesPerPixel
   std::optional<int> maxBounces;       // >= 0; default scene.render.maxBounces
@@ -51,6 +59,8 @@ struct RenderOptions {
   // When set, incremented after each tile a frame finishes (Renderer::tileCount() tiles a
   // frame), so that a caller can show progress within a long frame. Not reset between frames.
   std::atomic<std::uint64_t>* tilesDone = nullptr;
+  // Extra passes of the camera rays' first hits, in Film::depth, normal and albedo.
+  Aovs aovs;
 };
 
 // Thrown by Renderer::renderFrame when RenderOptions::cancel became true during the frame.

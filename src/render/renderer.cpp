@@ -13,6 +13,7 @@
 #include "render/embree_scene.h"
 #include "render/environment_light.h"
 #include "render/frame_renderer.h"
+#include "render/lens_camera.h"
 #include "render/light_sampling.h"
 #include "render/material_bsdf.h"
 #include "render/path_tracer.h"
@@ -119,22 +120,42 @@ void Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, 
 
 void Renderer::renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber,
                            Film& film, const FrameOverrides& overrides) {
+  path::CameraFrame withFov = camera;
+  withFov.fovYDegrees = fovYDegrees;
+  renderFrame(std::vector<path::CameraFrame>{withFov}, frameNumber, film, overrides);
+}
+
+void Renderer::renderFrame(const std::vector<path::CameraFrame>& shutter, int frameNumber,
+                           Film& film, const FrameOverrides& overrides) {
   Impl& impl = *impl_;
   const ResolvedSettings s = applyOverrides(impl.settings, overrides);
   if (frameNumber < 0)
     throw Error(SourceLoc{"render", 0, 0},
                 "the frame number is " + std::to_string(frameNumber) + "; it must be >= 0");
-  const PinholeCamera pinhole(camera, fovYDegrees, s.width, s.height);
+  if (shutter.empty()) throw Error(SourceLoc{"render", 0, 0}, "a frame needs at least one camera");
+  std::vector<LensCamera> cameras;
+  cameras.reserve(shutter.size());
+  for (const path::CameraFrame& camera : shutter)
+    cameras.push_back(makeLensCamera(camera, camera.fovYDegrees, s.width, s.height));
   if (film.width != s.width || film.height != s.height) film = Film(s.width, s.height);
+  const std::size_t pixels = std::size_t(s.width) * std::size_t(s.height);
+  const Aovs& aovs = impl.options.aovs;
+  film.depth.assign(aovs.depth ? pixels : 0, 0.0f);
+  film.normal.assign(aovs.normal ? 3 * pixels : 0, 0.0f);
+  film.albedo.assign(aovs.albedo ? 3 * pixels : 0, 0.0f);
 
+  // The middle instant (the frame's own time) sets the texture footprints' pixel angle.
+  const double fovYDegrees = shutter[shutter.size() / 2].fovYDegrees;
   FrameContext frame;
-  frame.camera = pinhole.rayBasis();
+  frame.cameras = cameras.data();
+  frame.cameraCount = int(cameras.size());
   frame.width = s.width;
   frame.height = s.height;
   frame.samplesPerPixel = s.samplesPerPixel;
   frame.maxBounces = s.maxBounces;
   frame.russianRouletteStartBounce = impl.options.russianRouletteStartBounce;
   frame.transparentBackground = impl.options.transparentBackground;
+  frame.aovs = aovs;
   frame.pixelSpread =
       float(2.0 * std::tan(0.5 * fovYDegrees * std::numbers::pi / 180.0) / double(s.height));
   frame.frameKey = SampleStream::frameKey(

@@ -16,6 +16,7 @@
 // and is not to be called concurrently on one object.
 
 #include <memory>
+#include <vector>
 
 #include "path/camera_frame.h"
 #include "render/film.h"
@@ -23,6 +24,11 @@
 #include "scene/scene.h"
 
 namespace flypath::render {
+
+// The instants a frame's shutter is resolved into for motion blur (render.shutter): each
+// camera ray takes the exact camera of one of them, by its hashed time. 256 keeps the
+// largest step between them below a pixel for a streak of up to 256 pixels.
+inline constexpr int kShutterInstants = 256;
 
 class Renderer {
  public:
@@ -35,9 +41,10 @@ class Renderer {
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
 
-  // Renders the frame seen by the pinhole camera at `camera` with vertical field of view
-  // fovYDegrees (0 < fov < 180). `frameNumber` (>= 0) seeds the noise when the seed mode is
-  // Animated. Throws flypath::Error for a bad camera or field of view, or an Embree error.
+  // Renders the frame seen by the camera at `camera` (a pinhole, or a thin lens when its
+  // apertureRadius is above 0) with vertical field of view fovYDegrees (0 < fov < 180).
+  // `frameNumber` (>= 0) seeds the noise when the seed mode is Animated. Throws flypath::Error for
+  // a bad camera or field of view, or an Embree error.
   Film renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber);
   // The same into an existing film (resized when needed), saving the allocation per frame.
   void renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber,
@@ -48,6 +55,15 @@ class Renderer {
   // frame a Renderer built with those settings would render.
   void renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber, Film& film,
                    const FrameOverrides& overrides);
+
+  // Renders the frame over its shutter: `shutter` holds the exact cameras of the path at
+  // evenly spread instants of the shutter interval (path::PathCameras::shutterCameras), each
+  // with its own field of view and lens (path::CameraFrame::apertureRadius, focusDistance);
+  // every camera ray takes one of them by its hashed time (lens_camera.h). One camera is a
+  // closed shutter: the same frame as renderFrame(camera, camera.fovYDegrees, ...). With
+  // `overrides` as above.
+  void renderFrame(const std::vector<path::CameraFrame>& shutter, int frameNumber, Film& film,
+                   const FrameOverrides& overrides = {});
 
   const ResolvedSettings& settings() const;
   // The tiles of a frame at the settings' size (what RenderOptions::tilesDone counts).

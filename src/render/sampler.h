@@ -29,6 +29,8 @@ enum class Dimension : std::uint32_t {
   LightPosition,         // 2D: a point on a light (sun disc, emitter), index = light
   EmitterChoice,         // 1D: which emitting primitive
   EnvironmentDirection,  // 2D: a direction toward the environment
+  LensPosition,          // 2D: the point on the thin lens a camera ray leaves from
+  ShutterTime,           // 1D: the instant of the shutter a camera ray leaves at
 };
 
 // The random numbers of one sample of one pixel.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace flypath::render {
@@ -49,6 +50,15 @@ inline void orthonormalBasis(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
   const float c = n.x * n.y * a;
   t = glm::vec3(1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x);
   b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
+}
+
+// A uniform point on the unit disc (polar: radius sqrt(u1), angle 2 pi u2; PBRT 4th ed.
+// A.5.1), as (x, y).
+inline glm::vec2 sampleUniformDisk(float u1, float u2) {
+  const float r = std::sqrt(u1);
+  float s, c;
+  sinCos2Pi(u2, s, c);
+  return glm::vec2(r * c, r * s);
 }
 
 // A cosine-weighted direction about +z (Malley's method: a uniform point on the disc, lifted

@@ -29,6 +29,9 @@ struct RenderSettings {
   // `exposure: auto`: one exposure for the whole sequence, metered before the first frame
   // (app/auto_exposure.h); `exposure` is then unused.
   bool autoExposure = false;
+  // Camera motion blur: the shutter is open this fraction of the frame interval (0 ... 1),
+  // centred on the frame's time; 0 (the default) renders the frame's instant alone.
+  double shutter = 0.0;
 };
 
 // A GGX-style specular lobe over a diffuse base.

@@ -3,6 +3,7 @@ if(FLYPATH_BUILD_TESTS)
     SOURCES
       camera_path_test.cpp
       frame_sampler_test.cpp
+      path_cameras_test.cpp
       path_curve_test.cpp
       track_test.cpp
       up_vector_test.cpp

@@ -1,7 +1,9 @@
 if(FLYPATH_BUILD_TESTS)
   flypath_add_test(render_test
     SOURCES
+      aov_test.cpp
       environment_light_test.cpp
+      lens_camera_test.cpp
       material_bsdf_test.cpp
       pinhole_camera_test.cpp
       render_analytic_test.cpp
