@@ -2,6 +2,7 @@
 // (or the --frames / --shard selection) rendered through the scene and written through the
 // background image writer while the next frame renders.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -68,6 +69,7 @@ struct RenderCommandOptions {
   std::string keepFrames;               // videos: also write the frames to this folder
   std::optional<double> fps;            // videos: the frame rate (default: the path's)
   double progressEvery = 10.0;          // --progress-every: seconds, 0 = never
+  std::string aovs;
 };
 
 VideoRenderRequest videoRequest(const RenderCommandOptions& options) {
@@ -84,15 +86,84 @@ VideoRenderRequest videoRequest(const RenderCommandOptions& options) {
   return request;
 }
 
+// One AOV of --aovs: its name, its channels in an EXR file, and its values in the film.
+struct AovOutput {
+  const char* name;
+  std::vector<std::string> channels;
+  const std::vector<float> render::Film::*values;
+};
+
+const AovOutput kAovOutputs[] = {
+    {"depth", {"Z"}, &render::Film::depth},
+    {"normal", {"N.X", "N.Y", "N.Z"}, &render::Film::normal},
+    {"albedo", {"albedo.R", "albedo.G", "albedo.B"}, &render::Film::albedo},
+};
+
+// --aovs depth,normal,albedo: the AOVs asked for, in the order of kAovOutputs.
+std::vector<const AovOutput*> parseAovs(const std::string& list, render::Aovs& aovs) {
+  std::vector<const AovOutput*> chosen;
+  if (list.empty()) return chosen;
+  std::set<std::string> names;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    const auto known = std::find_if(std::begin(kAovOutputs), std::end(kAovOutputs),
+                                    [&](const AovOutput& aov) { return name == aov.name; });
+    if (known == std::end(kAovOutputs))
+      throw Error(SourceLoc{"--aovs", 0, 0},
+                  (name.empty() ? std::string("an empty AOV name in '") + list + "'"
+                                : "unknown AOV '" + name + "'") +
+                      "; the AOVs are depth, normal and albedo, separated by commas "
+                      "(--aovs depth,normal,albedo)");
+    names.insert(name);
+    start = comma + 1;
+  }
+  for (const AovOutput& aov : kAovOutputs)
+    if (names.count(aov.name)) chosen.push_back(&aov);
+  aovs.depth = names.count("depth") > 0;
+  aovs.normal = names.count("normal") > 0;
+  aovs.albedo = names.count("albedo") > 0;
+  return chosen;
+}
+
+// Where an AOV goes when the frame's format has no room for extra channels: an EXR file
+// beside the frame, out/f_0001.png -> out/f_0001.depth.exr.
+std::string aovFileName(const std::string& frameFile, const char* aov) {
+  std::filesystem::path file(frameFile);
+  file.replace_extension(std::string(".") + aov + ".exr");
+  return file.string();
+}
+
+// The film's values of `aovs`, pixel by pixel, as FloatImage's extra channels.
+void addAovChannels(const render::Film& film, const std::vector<const AovOutput*>& aovs,
+                    image::FloatImage& image) {
+  size_t channels = 0;
+  for (const AovOutput* aov : aovs) {
+    image.extraNames.insert(image.extraNames.end(), aov->channels.begin(), aov->channels.end());
+    channels += aov->channels.size();
+  }
+  const size_t pixels = size_t(film.width) * size_t(film.height);
+  image.extraValues.resize(pixels * channels);
+  size_t offset = 0;
+  for (const AovOutput* aov : aovs) {
+    const std::vector<float>& values = film.*(aov->values);
+    const size_t n = aov->channels.size();
+    for (size_t p = 0; p < pixels; ++p)
+      for (size_t c = 0; c < n; ++c)
+        image.extraValues[p * channels + offset + c] = values[p * n + c];
+    offset += n;
+  }
+}
+
 // A render killed outright (SIGKILL, power loss) leaves the temporary file of the frame it
 // was writing (core/atomic_file.h names it ".<frame file>.tmp-<pid>-<n>"); remove those of the
 // frames about to be rendered, so the folder holds only complete frames.
-void removeStaleTemporaryFiles(const sequence::FramePattern& pattern,
-                               const std::vector<int>& frames) {
+void removeStaleTemporaryFiles(const std::vector<std::string>& files) {
   std::set<std::string> prefixes;
   std::filesystem::path folder;
-  for (int frame : frames) {
-    const std::filesystem::path file(pattern.fileName(frame));
+  for (const std::string& name : files) {
+    const std::filesystem::path file(name);
     folder = file.parent_path();
     prefixes.insert("." + file.filename().string() + ".tmp-");
   }
@@ -156,6 +227,21 @@ void runRender(RenderCommandOptions options) {
   writeOptions.exrCompression = options.exrCompression;
   image::validateWriteOptions(writeOptions, SourceLoc{"--exr-compression", 0, 0});
   const std::optional<ExposureSetting> exposureOption = parseExposureOption(options.exposure);
+  render::Aovs aovs;
+  const std::vector<const AovOutput*> aovOutputs = parseAovs(options.aovs, aovs);
+  // EXR frames carry the AOVs as extra channels; other formats get an EXR file per AOV.
+  const bool aovsInFrame = image::imageFormatFromPath(pattern.pattern()) == image::ImageFormat::Exr;
+  if (!aovOutputs.empty() && !writeFrames)
+    throw Error(SourceLoc{"--aovs", 0, 0},
+                "a video has no room for AOVs; add --keep-frames DIR, which writes them beside "
+                "the kept frames, or render EXR frames");
+  const auto filesOfFrame = [&](int frame) {
+    std::vector<std::string> files{pattern.fileName(frame)};
+    if (!aovsInFrame)
+      for (const AovOutput* aov : aovOutputs)
+        files.push_back(aovFileName(files.front(), aov->name));
+    return files;
+  };
 
   const path::CameraPath cameraPath = parse::loadCameraPath(options.pathFile);
   // Every frame's camera, and the cameras between frames for motion blur.
@@ -186,6 +272,7 @@ void runRender(RenderCommandOptions options) {
   renderOptions.cancel = &StopSignals::stopRequested();
   std::atomic<std::uint64_t> tilesDone{0};  // progress within long frames
   renderOptions.tilesDone = &tilesDone;
+  renderOptions.aovs = aovs;
   const scene::SceneDescription description = parse::loadSceneDescription(options.sceneFile);
   // PNG, JPEG and TIFF frames are exposed by --exposure or the scene's render.exposure: stops,
   // or auto, metered below once the scene is built.
@@ -234,6 +321,12 @@ void runRender(RenderCommandOptions options) {
                      writeOptions.alpha, writeOptions.exrCompression,
                      exposure.metered ? std::string("auto") : fmt::format("{}", exposure.stops),
                      options.isa, FLYPATH_VERSION);
+  if (!aovOutputs.empty()) {
+    std::string names;
+    for (const AovOutput* aov : aovOutputs)
+      names += (names.empty() ? "" : ",") + std::string(aov->name);
+    manifest.settings.emplace_back("aovs", names);
+  }
   const ManifestPolicy policy = options.overwrite      ? ManifestPolicy::Replace
                                 : options.resumeAnyway ? ManifestPolicy::MixAnyway
                                                        : ManifestPolicy::Refuse;
@@ -255,11 +348,18 @@ void runRender(RenderCommandOptions options) {
   std::vector<int> todo;
   int skipped = 0;
   for (int frame : frames) {
-    const std::string file = pattern.fileName(frame);
-    if (!writeFrames || !std::filesystem::exists(file) || options.overwrite) {
+    const std::vector<std::string> files = filesOfFrame(frame);
+    const auto existing = std::find_if(files.begin(), files.end(), [](const std::string& file) {
+      return std::filesystem::exists(file);
+    });
+    const std::string& file = existing == files.end() ? files.front() : *existing;
+    if (!writeFrames || existing == files.end() || options.overwrite) {
       todo.push_back(frame);
     } else if (options.resume) {
-      if (image::isCompleteImage(file, width, height))
+      // Complete only when the frame and each of its AOV files are.
+      if (std::all_of(files.begin(), files.end(), [&](const std::string& file) {
+            return image::isCompleteImage(file, width, height);
+          }))
         ++skipped;
       else
         todo.push_back(frame);
@@ -278,7 +378,12 @@ void runRender(RenderCommandOptions options) {
       videoAndFrameFiles(video ? options.output : std::string(),
                          writeFrames ? frameFileNames(pattern, todo) : std::vector<std::string>{}),
       options.quiet);
-  if (writeFrames) removeStaleTemporaryFiles(pattern, todo);
+  if (writeFrames) {
+    std::vector<std::string> todoFiles;
+    for (int frame : todo)
+      for (const std::string& name : filesOfFrame(frame)) todoFiles.push_back(name);
+    removeStaleTemporaryFiles(todoFiles);
+  }
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
   scene::Scene scene = scene::buildScene(description);
   const double loadSeconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -345,6 +450,7 @@ void runRender(RenderCommandOptions options) {
     job.path = pattern.fileName(camera.frame);
     job.film.width = film.width;
     job.film.height = film.height;
+    if (aovsInFrame) addAovChannels(film, aovOutputs, job.film);
     job.film.pixels = std::move(film.rgba);
     job.options = writeOptions;
     job.metadata.worldFromCamera = path::worldFromCamera(camera);
@@ -356,6 +462,19 @@ void runRender(RenderCommandOptions options) {
     job.metadata.version = FLYPATH_VERSION;
     job.metadata.exposureStops = writeOptions.toneMap.exposureStops;
     job.metadata.exposureMetered = exposure.metered;
+    // AOVs the frame's format cannot hold: an EXR file each, with the frame's metadata.
+    std::vector<image::ImageWriteJob> aovJobs;
+    if (!aovsInFrame)
+      for (const AovOutput* aov : aovOutputs) {
+        image::ImageWriteJob aovJob;
+        aovJob.path = aovFileName(job.path, aov->name);
+        aovJob.film.width = film.width;
+        aovJob.film.height = film.height;
+        addAovChannels(film, {aov}, aovJob.film);
+        aovJob.options = writeOptions;
+        aovJob.metadata = job.metadata;
+        aovJobs.push_back(std::move(aovJob));
+      }
     if (videoWriter) {
       try {
         videoWriter->addFrame(job.film);
@@ -368,7 +487,10 @@ void runRender(RenderCommandOptions options) {
         break;
       }
     }
-    if (writeFrames) writer.submit(std::move(job));
+    if (writeFrames) {
+      writer.submit(std::move(job));
+      for (image::ImageWriteJob& aovJob : aovJobs) writer.submit(std::move(aovJob));
+    }
     if (!options.quiet) {
       const double elapsed = std::chrono::duration<double>(Clock::now() - renderStart).count();
       const double eta = elapsed / double(k + 1) * double(todo.size() - k - 1);
@@ -519,6 +641,12 @@ void registerRenderCommand(CLI::App& app) {
                    "Videos: frames per second of the video (default: the path's fps; e.g. 8 "
                    "for every third frame of a 24 fps path in real time)")
       ->check(positiveNumber(1000));
+  command->add_option("--aovs", options->aovs,
+                      "Extra passes of the first hits, comma-separated: depth (EXR channel Z, "
+                      "camera-space depth along the gaze), normal (N.X N.Y N.Z, world-space "
+                      "shading normal), albedo (albedo.R albedo.G albedo.B, base colour). EXR "
+                      "frames carry them as channels; other formats get f_0001.depth.exr, ... "
+                      "beside each frame");
   command->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
   command->callback([options] { runRender(*options); });
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace flypath::image {
@@ -15,6 +16,12 @@ struct FloatImage {
   int width = 0;
   int height = 0;
   std::vector<float> pixels;  // width * height * 4, pixel (x, y) at 4 (y width + x)
+  // Extra channels (a render's AOVs), written after R G B (A) in EXR files as 32-bit floats:
+  // their names, and pixel by pixel one value each (width * height * extraNames.size()
+  // values, row by row like `pixels`). An image with no `pixels` but extra channels is an
+  // image of those alone (EXR only).
+  std::vector<std::string> extraNames;
+  std::vector<float> extraValues;
 
   FloatImage() = default;
   // Black and transparent.

@@ -192,18 +192,28 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
   const ImageFormat format = imageFormatFromPath(path);
   const SourceLoc loc{path, 0, 0};
   validateWriteOptions(options, loc);
+  const size_t pixelCount =
+      static_cast<size_t>(std::max(film.width, 0)) * static_cast<size_t>(std::max(film.height, 0));
+  const bool colour = !film.pixels.empty() || film.extraNames.empty();
   if (film.width <= 0 || film.height <= 0 ||
-      film.pixels.size() != static_cast<size_t>(film.width) * static_cast<size_t>(film.height) *
-                                FloatImage::kChannels)
+      (colour && film.pixels.size() != pixelCount * FloatImage::kChannels))
     throw Error(loc, "cannot write an image of " + std::to_string(film.width) + " x " +
                          std::to_string(film.height) + " pixels from " +
                          std::to_string(film.pixels.size()) + " values");
+  if (film.extraValues.size() != pixelCount * film.extraNames.size())
+    throw Error(loc, "cannot write " + std::to_string(film.extraNames.size()) +
+                         " extra channels of " + std::to_string(pixelCount) + " pixels from " +
+                         std::to_string(film.extraValues.size()) + " values");
+  if (!film.extraNames.empty() && format != ImageFormat::Exr)
+    throw Error(loc, "only EXR files hold extra channels (AOVs); write them to an .exr file");
   checkFolder(path);
 
   // The pixels as the file wants them: the film itself for EXR (OpenImageIO converts float to
   // half), display values for the others.
   const bool alpha = options.alpha && format != ImageFormat::Jpeg;
-  const int channels = alpha ? 4 : 3;
+  const int colourChannels = colour ? (alpha ? 4 : 3) : 0;
+  const int extraChannels = static_cast<int>(film.extraNames.size());
+  const int channels = colourChannels + extraChannels;
   OIIO::TypeDesc fileType = OIIO::TypeDesc::UINT8;
   DisplayImage display;
   if (format == ImageFormat::Exr) {
@@ -214,6 +224,28 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
   }
 
   OIIO::ImageSpec spec(film.width, film.height, channels, fileType);
+  // With extra channels: their names and formats after the colour's, and the pixels
+  // interleaved as the file has them.
+  std::vector<float> interleaved;
+  if (extraChannels > 0) {
+    static const char* const kColourNames[] = {"R", "G", "B", "A"};
+    spec.channelnames.assign(kColourNames, kColourNames + colourChannels);
+    spec.channelnames.insert(spec.channelnames.end(), film.extraNames.begin(),
+                             film.extraNames.end());
+    spec.channelformats.assign(static_cast<size_t>(colourChannels), fileType);
+    spec.channelformats.resize(static_cast<size_t>(channels), OIIO::TypeDesc::FLOAT);
+    spec.alpha_channel = colourChannels == 4 ? 3 : -1;
+    const auto z = std::find(film.extraNames.begin(), film.extraNames.end(), "Z");
+    spec.z_channel =
+        z == film.extraNames.end() ? -1 : colourChannels + int(z - film.extraNames.begin());
+    interleaved.resize(pixelCount * static_cast<size_t>(channels));
+    for (size_t p = 0; p < pixelCount; ++p) {
+      float* out = interleaved.data() + p * static_cast<size_t>(channels);
+      for (int c = 0; c < colourChannels; ++c) out[c] = film.pixels[p * FloatImage::kChannels + c];
+      for (int c = 0; c < extraChannels; ++c)
+        out[colourChannels + c] = film.extraValues[p * static_cast<size_t>(extraChannels) + c];
+    }
+  }
   setMetadata(spec, film, metadata, format);
   switch (format) {
     case ImageFormat::Exr:
@@ -258,7 +290,8 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
     bool encodedWhole = out->open(path, spec);
     if (encodedWhole)
       encodedWhole =
-          format == ImageFormat::Exr
+          extraChannels > 0 ? out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data())
+          : format == ImageFormat::Exr
               ? out->write_image(OIIO::TypeDesc::FLOAT, film.pixels.data(),
                                  FloatImage::kChannels * sizeof(float))  // RGB of RGBA if no alpha
               : out->write_image(OIIO::TypeDesc::UINT8, display.pixels.data());

@@ -68,6 +68,8 @@ struct FrameMetadata {
 // Imath matrices act on row vectors (p' = p M); a glm matrix acts on column vectors, and its
 // column-major storage is exactly the row-major storage of the transposed Imath matrix, so
 // the 16 numbers are written in glm's memory order.
+// Extra channels (FloatImage::extraNames, the AOVs) follow R G B (A) in 32-bit float, with
+// `Z` as the depth channel; an image of extra channels alone has no R G B (A).
 // .png, .jpg, .tif: 8-bit, tone-mapped and sRGB-encoded by tone_map.h, straight alpha (PNG,
 // TIFF) or none (JPEG), tagged as sRGB; PNG with the chosen zlib level, TIFF zip
 // (lossless) compressed, JPEG at the chosen quality.

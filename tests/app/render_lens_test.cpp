@@ -112,4 +112,139 @@ TEST_F(RenderLens, BadApertureAndShutterExitWith2AndWriteNothing) {
   EXPECT_FALSE(fs::exists(work_ / "out"));
 }
 
+// The channels of an EXR file by name, as floats.
+std::map<std::string, std::vector<float>> exrChannels(const fs::path& file) {
+  std::map<std::string, std::vector<float>> channels;
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) return channels;
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> pixels(size_t(spec.width) * spec.height * spec.nchannels);
+  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+  for (int c = 0; c < spec.nchannels; ++c) {
+    std::vector<float>& values = channels[spec.channelnames[size_t(c)]];
+    for (size_t p = 0; p < size_t(spec.width) * spec.height; ++p)
+      values.push_back(pixels[p * spec.nchannels + c]);
+  }
+  return channels;
+}
+
+// A wall across x = 10 facing a camera that flies toward it along +x, 1 unit a frame.
+const char* const kWallScene =
+    R"(render: {width: 32, height: 18, spp: 4, max_bounces: 1, background: [0.5, 0.6, 0.8]}
+materials:
+  paint: {color: [0.25, 0.5, 0.75], roughness: 0.8}
+lights:
+  - {type: sun, direction: [1, 0.2, -0.5], intensity: 3}
+objects:
+  - {type: plane, point: [10, 0, 1], normal: [-1, 0, 0], size: 100, material: paint}
+)";
+const char* const kWallPath = R"(fps: 1
+frames: 3
+curve: {type: bezier, points: [[0, 0, 1], [2, 0, 1]]}
+camera: {fov: 40}
+)";
+
+TEST_F(RenderLens, AovsInExrChannelsHoldDepthNormalAndAlbedoOfTheFirstHit) {
+  writeFile(root_ / "scene.yaml", kWallScene);
+  writeFile(root_ / "path.yaml", kWallPath);
+  const RunResult r =
+      render(root_ / "scene.yaml", root_ / "path.yaml", work_, {"--aovs", "depth,normal,albedo"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  for (int f = 0; f < 3; ++f) {
+    const fs::path file = work_ / ("f_00" + std::to_string(f) + ".exr");
+    const auto channels = exrChannels(file);
+    for (const char* name :
+         {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"})
+      ASSERT_EQ(channels.count(name), 1u) << name << " in " << file;
+    const float depth = 10.0f - float(f);
+    for (size_t p = 0; p < channels.at("Z").size(); ++p) {
+      ASSERT_NEAR(channels.at("Z")[p], depth, 4e-6f * depth) << "frame " << f << " pixel " << p;
+      ASSERT_EQ(channels.at("N.X")[p], -1.0f) << p;
+      ASSERT_EQ(channels.at("N.Y")[p], 0.0f) << p;
+      ASSERT_EQ(channels.at("N.Z")[p], 0.0f) << p;
+      ASSERT_EQ(channels.at("albedo.R")[p], 0.25f) << p;
+      ASSERT_EQ(channels.at("albedo.G")[p], 0.5f) << p;
+      ASSERT_EQ(channels.at("albedo.B")[p], 0.75f) << p;
+    }
+  }
+}
+
+TEST_F(RenderLens, AovsOfPngFramesGoToExrFilesBesideThem) {
+  writeFile(root_ / "scene.yaml", kWallScene);
+  writeFile(root_ / "path.yaml", kWallPath);
+  std::vector<std::string> args = {"render",
+                                   (root_ / "scene.yaml").string(),
+                                   (root_ / "path.yaml").string(),
+                                   "-o",
+                                   (work_ / "f_###.png").string(),
+                                   "-q",
+                                   "--aovs",
+                                   "albedo,depth"};
+  RunResult r = run(args);
+  ASSERT_EQ(r.status, 0) << describe(r);
+  std::set<std::string> expected = {".flypath-manifest.json"};
+  for (int f = 0; f < 3; ++f)
+    for (const char* suffix : {".png", ".depth.exr", ".albedo.exr"})
+      expected.insert("f_00" + std::to_string(f) + suffix);
+  EXPECT_EQ(workFiles(), expected);
+  const auto depth = exrChannels(work_ / "f_001.depth.exr");
+  ASSERT_EQ(depth.size(), 1u);
+  EXPECT_NEAR(depth.at("Z")[17], 9.0f, 4e-5f);
+  const auto albedo = exrChannels(work_ / "f_001.albedo.exr");
+  ASSERT_EQ(albedo.size(), 3u);
+  EXPECT_EQ(albedo.at("albedo.B")[5], 0.75f);
+  // --resume re-renders a frame whose AOV file is missing, and only that one.
+  fs::remove(work_ / "f_002.depth.exr");
+  const std::string before = readFile(work_ / "f_000.png");
+  args.push_back("--resume");
+  r = run(args);
+  ASSERT_EQ(r.status, 0) << describe(r);
+  EXPECT_EQ(workFiles(), expected);
+  EXPECT_EQ(readFile(work_ / "f_000.png"), before);
+}
+
+TEST_F(RenderLens, LensShutterAndAovsAreByteIdenticalAcrossThreadsAndShards) {
+  writeVariant(", shutter: 0.75", ", aperture: 0.2");
+  const std::vector<std::string> aovs = {"--aovs", "depth,normal,albedo"};
+  const auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.end(), aovs.begin(), aovs.end());
+    return extra;
+  };
+  ASSERT_EQ(
+      render(root_ / "scene.yaml", root_ / "path.yaml", work_ / "one", with({"--threads", "1"}))
+          .status,
+      0);
+  ASSERT_EQ(
+      render(root_ / "scene.yaml", root_ / "path.yaml", work_ / "two", with({"--threads", "2"}))
+          .status,
+      0);
+  for (const char* shard : {"1/3", "3/3", "2/3"})
+    ASSERT_EQ(render(root_ / "scene.yaml", root_ / "path.yaml", work_ / "shards",
+                     with({"--shard", shard}))
+                  .status,
+              0);
+  const auto one = contents(work_ / "one");
+  EXPECT_EQ(one.size(), 6u);
+  EXPECT_EQ(one, contents(work_ / "two"));
+  EXPECT_EQ(one, contents(work_ / "shards"));
+  EXPECT_EQ(exrChannels(work_ / "one" / "f_002.exr").count("Z"), 1u);
+}
+
+TEST_F(RenderLens, UnknownAovExitsWith2AndWritesNothing) {
+  const RunResult r =
+      render(kData / "scene.yaml", kData / "path.yaml", work_ / "out", {"--aovs", "depth,speed"});
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_EQ(r.err,
+            "--aovs: error: unknown AOV 'speed'; the AOVs are depth, normal and albedo, "
+            "separated by commas (--aovs depth,normal,albedo)\n");
+  EXPECT_FALSE(fs::exists(work_ / "out"));
+  const RunResult empty =
+      render(kData / "scene.yaml", kData / "path.yaml", work_ / "out", {"--aovs", "depth,"});
+  EXPECT_EQ(empty.status, 2) << describe(empty);
+  EXPECT_EQ(empty.err,
+            "--aovs: error: an empty AOV name in 'depth,'; the AOVs are depth, normal and "
+            "albedo, separated by commas (--aovs depth,normal,albedo)\n");
+  EXPECT_FALSE(fs::exists(work_ / "out"));
+}
+
 }  // namespace
