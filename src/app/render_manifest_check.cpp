@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <variant>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 
 namespace flypath::app {
@@ -63,7 +65,7 @@ sequence::RenderManifest renderManifest(const std::string& sceneFile, const std:
   s.emplace_back("seed", std::to_string(settings.seed));
   s.emplace_back("seed_mode",
                  settings.seedMode == render::SeedMode::Animated ? "animated" : "fixed");
-  if (scene.render.shutter > 0.0) s.emplace_back("shutter", shortest(scene.render.shutter));
+  if (scene.render.shutter > 0.0) s.emplace_back("shutter", fmt::format("{}", scene.render.shutter));
   s.emplace_back("format", format);
   s.emplace_back("alpha", alpha ? "yes" : "no");
   if (format == "exr")

@@ -97,7 +97,7 @@ TEST_F(RenderLens, BadApertureAndShutterExitWith2AndWriteNothing) {
   RunResult r = render(root_ / "scene.yaml", root_ / "path.yaml", work_ / "out");
   EXPECT_EQ(r.status, 2) << describe(r);
   EXPECT_EQ(r.err, (root_ / "path.yaml").string() +
-                       ":7:88: error: camera.aperture -0.5 is negative; the aperture is the lens "
+                       ":7:96: error: camera.aperture -0.5 is negative; the aperture is the lens "
                        "radius in scene units, >= 0 (0: a pinhole camera, everything sharp)\n")
       << describe(r);
   EXPECT_FALSE(fs::exists(work_ / "out"));
@@ -106,7 +106,7 @@ TEST_F(RenderLens, BadApertureAndShutterExitWith2AndWriteNothing) {
   r = render(root_ / "scene.yaml", root_ / "path.yaml", work_ / "out");
   EXPECT_EQ(r.status, 2) << describe(r);
   EXPECT_EQ(r.err, (root_ / "scene.yaml").string() +
-                       ":3:103: error: render.shutter 2 is out of range; the shutter is open a "
+                       ":3:104: error: render.shutter 2 is out of range; the shutter is open a "
                        "fraction of the frame interval, from 0 (no motion blur) to 1\n")
       << describe(r);
   EXPECT_FALSE(fs::exists(work_ / "out"));

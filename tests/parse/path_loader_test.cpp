@@ -260,7 +260,7 @@ TEST(PathLoaderErrors, UnknownKeysWithSuggestions) {
 TEST(PathLoaderErrors, UnknownKeyWithoutAClosePeerListsTheAllowedOnes) {
   EXPECT_EQ(errorOf(kHead + kLine + "camera: {lense: 1}\n"),
             "x.yaml:4:10: error: unknown key 'lense' in camera; allowed keys are 'fov', 'up', "
-            "'look' or 'roll'");
+            "'look', 'roll', 'aperture' or 'focus'");
 }
 
 TEST(PathLoaderErrors, SectionKeyAtTheTopLevelIsPointedToItsSection) {
@@ -567,7 +567,7 @@ timing: fast
             "x.yaml:8:15: error: camera.fov 0 is out of range; the vertical field of view must "
             "be between 0 and 180 degrees, exclusive\n"
             "x.yaml:8:18: error: unknown key 'colour' in camera; allowed keys are 'fov', 'up', "
-            "'look' or 'roll'\n"
+            "'look', 'roll', 'aperture' or 'focus'\n"
             "x.yaml:9:9: error: timing 'fast' is not known; it must be 'arclength' or "
             "'parameter'");
 }
