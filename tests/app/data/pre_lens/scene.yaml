@@ -1,5 +1,5 @@
 # The scene of RenderLens.ShutterZeroAndPinholeFramesAreTodaysByteForByte: rendered by flypath
-# before depth of field and motion blur existed (commit f361e1e) into f_###.exr (generate.sh).
+# before depth of field and motion blur existed (commit fd8f34f) into f_###.exr (generate.sh).
 render: {width: 48, height: 27, spp: 4, max_bounces: 2, background: [0.5, 0.6, 0.8], seed: 3}
 materials:
   clay: {color: [0.8, 0.5, 0.3], roughness: 0.6}
