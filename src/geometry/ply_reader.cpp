@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -178,6 +180,17 @@ double binaryValue(const char* p, Type type, bool swap) {
     }
   }
   return 0.0;
+}
+
+// A number read from the file as the message shows it: whole numbers without a point, any
+// other value (1e29, NaN, 2.5) as %g would, never through a conversion that could overflow.
+std::string numberText(double value) {
+  char text[32];
+  if (std::abs(value) < 1e15 && value == std::floor(value))
+    std::snprintf(text, sizeof text, "%.0f", value);
+  else
+    std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 std::string rowName(const Element& element, std::size_t row) {
@@ -399,9 +412,10 @@ ImportedModel readPlyFile(const std::filesystem::path& file, const SourceLoc& lo
             continue;
           }
           const double count = body.value(property.countType, element, row, property);
-          if (count < 0 || count > 1e6)
-            body.fail(rowName(element, row) + ": a list of " + std::to_string(long(count)) +
-                      " items; a list holds 0 to 1000000");
+          // Compared before any conversion: a count of 1e29 or NaN must not become a long.
+          if (!(count >= 0 && count <= 1e6) || count != std::floor(count))
+            body.fail(rowName(element, row) + ": a list of " + numberText(count) +
+                      " items; a list holds a whole number of 0 to 1000000");
           const bool keep = int(k) == indices;
           if (keep) polygon.clear();
           for (long i = 0; i < long(count); ++i) {
@@ -409,7 +423,7 @@ ImportedModel readPlyFile(const std::filesystem::path& file, const SourceLoc& lo
             if (!keep) continue;
             if (!(index >= 0 && index < double(mesh.positions.size())) ||
                 index != std::floor(index))
-              body.fail(rowName(element, row) + " refers to vertex " + std::to_string(long(index)) +
+              body.fail(rowName(element, row) + " refers to vertex " + numberText(index) +
                         "; the file has " + std::to_string(mesh.positions.size()) +
                         " vertices (0-based)");
             polygon.push_back(std::uint32_t(index));

@@ -110,6 +110,27 @@ TEST_F(PlyReader, BinaryRoundTripThroughTheMeshWriter) {
   EXPECT_EQ(bigModel.parts[0].mesh.positions[2], glm::dvec3(0, 3, 0));
 }
 
+// Found by fuzzing (tests/fuzz/regressions/mesh_ply/ply-list-count-1e29.ply): a list count
+// of 1e29 was converted to a long for the message, undefined behaviour.
+TEST_F(PlyReader, ListCountsThatAreNotSmallWholeNumbersAreErrors) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list float int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(errorOf(header + "1e29 0 1 2\n"),
+            prefix() +
+                "line 13, column 5: the face element's row 1 of 1: a list of 1e+29 items; a list "
+                "holds a whole number of 0 to 1000000");
+  EXPECT_EQ(errorOf(header + "2.5 0 1 2\n"),
+            prefix() +
+                "line 13, column 4: the face element's row 1 of 1: a list of 2.5 items; a list "
+                "holds a whole number of 0 to 1000000");
+  EXPECT_EQ(errorOf(header + "nan 0 1 2\n"),
+            prefix() +
+                "line 13, column 4: the face element's row 1 of 1: a list of nan items; a list "
+                "holds a whole number of 0 to 1000000");
+}
+
 TEST_F(PlyReader, MalformedFilesAreLocatedErrors) {
   EXPECT_EQ(errorOf("ply\nformat ascii 2.0\nend_header\n"),
             prefix() +
