@@ -4,6 +4,7 @@ find_package(assimp REQUIRED)
 find_package(meshoptimizer REQUIRED)
 
 add_library(flypath_geometry
+  gltf_facts.cpp
   mesh_distance.cpp
   mesh_file_text.cpp
   mesh_import.cpp
@@ -20,4 +21,4 @@ add_library(flypath_geometry
 target_include_directories(flypath_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_geometry
   PUBLIC flypath_spline flypath_core flypath_glm
-  PRIVATE assimp::assimp meshoptimizer::meshoptimizer flypath_warnings)
+  PRIVATE assimp::assimp meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json flypath_warnings)

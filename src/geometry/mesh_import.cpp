@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -15,8 +16,10 @@
 #include <assimp/mesh.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <glm/mat4x4.hpp>
 
 #include "core/error.h"
+#include "geometry/gltf_facts.h"
 #include "geometry/obj_reader.h"
 #include "geometry/ply_header.h"
 #include "geometry/ply_reader.h"
@@ -40,7 +43,9 @@ std::string joined(const std::vector<std::string>& items) {
 
 // The mesh's triangles appended to `out` (Assimp meshes after aiProcess_Triangulate and
 // aiProcess_SortByPType hold only triangles; anything else is skipped).
-void appendAssimpMesh(const aiMesh& source, TriangleMesh& out, bool yUpToZUp = false) {
+// `worldFromMesh`, when given, places the mesh first (a node's world transform).
+void appendAssimpMesh(const aiMesh& source, TriangleMesh& out, bool yUpToZUp = false,
+                      const glm::dmat4* worldFromMesh = nullptr) {
   if (!(source.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) return;
   TriangleMesh part;
   part.positions.reserve(source.mNumVertices);
@@ -64,6 +69,7 @@ void appendAssimpMesh(const aiMesh& source, TriangleMesh& out, bool yUpToZUp = f
     part.triangles.push_back(glm::uvec3(face.mIndices[0], face.mIndices[1], face.mIndices[2]));
   }
   if (part.normals.empty()) computeVertexNormals(part);
+  if (worldFromMesh) transformMesh(part, *worldFromMesh);
   if (yUpToZUp) {
     // Blender's glTF importer: (x, y, z) -> (x, -z, y), a rotation (determinant +1).
     for (glm::dvec3& p : part.positions) p = glm::dvec3(p.x, -p.z, p.y);
@@ -89,9 +95,11 @@ std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile,
 }
 
 namespace {
-// Checks the file and parses it with Assimp; the scene lives as long as `importer`.
+// Checks the file (a glTF's JSON too, into `facts` when given) and parses it with Assimp;
+// the scene lives as long as `importer`. With `keepNodes` the meshes stay in their nodes'
+// coordinates (the node tree is the caller's); otherwise every node's transform is applied.
 const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
-                         const SourceLoc& loc);
+                         const SourceLoc& loc, GltfFacts* facts = nullptr, bool keepNodes = false);
 // Checks that the file is there, a regular file, readable, of a known kind.
 void checkMeshFile(const std::filesystem::path& file, const SourceLoc& loc);
 // OBJ and PLY are read by flypath's own readers (geometry/obj_reader.h, ply_reader.h), many
@@ -167,8 +175,39 @@ std::string embeddedTexturePath(const aiTexture& texture) {
   return path.string();
 }
 
+// The file a material's texture of `type` names (the first of `types` it has), resolved
+// against the mesh file's folder or written out when embedded; empty when it names none.
+// Throws Error at `loc` for a texture file that does not exist.
+std::string texturePath(const aiScene& scene, const aiMaterial& source,
+                        std::initializer_list<aiTextureType> types,
+                        const std::filesystem::path& file, const SourceLoc& loc,
+                        const std::string& materialName) {
+  aiString texture;
+  bool found = false;
+  for (const aiTextureType type : types)
+    if (source.GetTexture(type, 0, &texture) == AI_SUCCESS) {
+      found = true;
+      break;
+    }
+  if (!found) return {};
+  const std::string reference = texture.C_Str();
+  if (const aiTexture* embedded = scene.GetEmbeddedTexture(texture.C_Str()))
+    return embeddedTexturePath(*embedded);
+  const std::filesystem::path path = resolveMeshPath(file, reference);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(loc, "the mesh file '" + file.string() + "': material '" + materialName +
+                         "' names the texture '" + reference +
+                         "', which does not exist "
+                         "(looked for " +
+                         path.string() + "; texture paths are relative to the mesh file)");
+  return path.string();
+}
+
+// `facts`: the glTF JSON's own entry for this material, or null (OBJ, PLY).
 ImportedMaterial importMaterial(const aiScene& scene, const aiMaterial& source,
-                                const std::filesystem::path& file, const SourceLoc& loc) {
+                                const std::filesystem::path& file, const SourceLoc& loc,
+                                const GltfMaterialFacts* facts) {
   ImportedMaterial material;
   aiString name;
   if (source.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) material.name = name.C_Str();
@@ -188,68 +227,68 @@ ImportedMaterial importMaterial(const aiScene& scene, const aiMaterial& source,
   if (source.Get(AI_MATKEY_COLOR_EMISSIVE, emissive) == AI_SUCCESS)
     material.emission = glm::dvec3(std::max(0.0f, emissive.r), std::max(0.0f, emissive.g),
                                    std::max(0.0f, emissive.b));
-  float strength = 1.0f;
-  if (source.Get(AI_MATKEY_EMISSIVE_INTENSITY, strength) == AI_SUCCESS && strength > 0.0f)
-    material.emission *= double(strength);
-  aiString texture;
-  if (source.GetTexture(aiTextureType_BASE_COLOR, 0, &texture) == AI_SUCCESS ||
-      source.GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS) {
-    const std::string reference = texture.C_Str();
-    if (const aiTexture* embedded = scene.GetEmbeddedTexture(texture.C_Str())) {
-      material.colorTexture = embeddedTexturePath(*embedded);
-    } else {
-      const std::filesystem::path path = resolveMeshPath(file, reference);
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(path, ec))
-        throw Error(loc, "the mesh file '" + file.string() + "': material '" + material.name +
-                             "' names the texture '" + reference +
-                             "', which does not exist "
-                             "(looked for " +
-                             path.string() + "; texture paths are relative to the mesh file)");
-      material.colorTexture = path.string();
-    }
+  if (facts) {
+    // The JSON's own values: Assimp 5.2 converts texture transforms to its own convention
+    // and may or may not apply the emissive strength.
+    if (std::isfinite(facts->emissiveStrength) && facts->emissiveStrength > 0.0)
+      material.emission *= facts->emissiveStrength;
+    material.alpha = clampUnit(facts->baseColorFactor.w);
+    material.alphaMode = facts->alphaMode;
+    material.alphaCutoff = std::isfinite(facts->alphaCutoff) ? facts->alphaCutoff : 0.5;
+    material.doubleSided = facts->doubleSided;
+    material.normalScale = std::isfinite(facts->normalScale) ? facts->normalScale : 1.0;
+    material.colorTransform = facts->baseColor;
+    material.metallicRoughnessTransform = facts->metallicRoughness;
+    material.normalTransform = facts->normal;
+    material.emissionTransform = facts->emissive;
+  } else {
+    float strength = 1.0f;
+    if (source.Get(AI_MATKEY_EMISSIVE_INTENSITY, strength) == AI_SUCCESS && strength > 0.0f)
+      material.emission *= double(strength);
+  }
+  material.colorTexture = texturePath(
+      scene, source, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}, file, loc, material.name);
+  if (gltf) {
+    material.metallicRoughnessTexture = texturePath(
+        scene, source, {aiTextureType_UNKNOWN, aiTextureType_METALNESS}, file, loc, material.name);
+    material.normalTexture =
+        texturePath(scene, source, {aiTextureType_NORMALS}, file, loc, material.name);
+    material.emissionTexture =
+        texturePath(scene, source, {aiTextureType_EMISSIVE}, file, loc, material.name);
   }
   return material;
 }
 
-}  // namespace
-
-ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& where,
-                          bool yUpToZUp) {
-  const SourceLoc loc = where.file.empty() ? SourceLoc{file.string(), 0, 0} : where;
-  if (ownReader(file)) return readOwn(file, loc, true, yUpToZUp);
-  std::string quoted = "'";
-  quoted.append(file.string()).append("'");
-  Assimp::Importer importer;
-  const aiScene* scene = readScene(importer, file, loc);
-  ImportedModel model;
-  // Assimp's placeholder for files without materials (an OBJ with no MTL) is no material.
-  // Only materials some mesh uses (Assimp adds a default one that may serve none).
-  std::vector<bool> used(scene->mNumMaterials, false);
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-    if (scene->mMeshes[m] && scene->mMeshes[m]->mMaterialIndex < scene->mNumMaterials)
-      used[scene->mMeshes[m]->mMaterialIndex] = true;
-  std::vector<int> materialOf(scene->mNumMaterials, -1);
-  for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
-    const aiMaterial* source = scene->mMaterials[m];
+// The file's materials that some mesh uses, as ImportedMaterials; materialOf[m] is the index
+// of Assimp's material m among them, or -1 (unused, or Assimp's placeholder for none).
+void importMaterials(const aiScene& scene, const std::filesystem::path& file, const SourceLoc& loc,
+                     const GltfFacts& facts, ImportedModel& model, std::vector<int>& materialOf) {
+  std::vector<bool> used(scene.mNumMaterials, false);
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+    if (scene.mMeshes[m] && scene.mMeshes[m]->mMaterialIndex < scene.mNumMaterials)
+      used[scene.mMeshes[m]->mMaterialIndex] = true;
+  materialOf.assign(scene.mNumMaterials, -1);
+  for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
+    const aiMaterial* source = scene.mMaterials[m];
     aiString name;
-    if (source == nullptr || !used[m] || (source->Get(AI_MATKEY_NAME, name) == AI_SUCCESS &&
-                              std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME))
+    if (source == nullptr || !used[m] ||
+        (source->Get(AI_MATKEY_NAME, name) == AI_SUCCESS &&
+         std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME))
       continue;
+    // Assimp keeps glTF's material order (its placeholder, if any, comes after them).
+    const GltfMaterialFacts* own = m < facts.materials.size() ? &facts.materials[m] : nullptr;
     materialOf[m] = int(model.materials.size());
-    model.materials.push_back(importMaterial(*scene, *source, file, loc));
+    model.materials.push_back(importMaterial(scene, *source, file, loc, own));
   }
-  std::vector<TriangleMesh> byMaterial(scene->mNumMaterials + 1);
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    if (mesh == nullptr) continue;
-    const unsigned material =
-        mesh->mMaterialIndex < scene->mNumMaterials ? mesh->mMaterialIndex : scene->mNumMaterials;
-    appendAssimpMesh(*mesh, byMaterial[material], yUpToZUp);
-  }
+}
+
+// Drops what cannot be rendered from each part, counts it, and keeps the non-empty parts.
+void finishParts(std::vector<MeshPart>& parts, ImportedModel& model,
+                 const std::filesystem::path& file, const SourceLoc& loc) {
+  const std::string quoted = "'" + file.string() + "'";
   std::size_t before = 0;
-  for (unsigned m = 0; m <= scene->mNumMaterials; ++m) {
-    TriangleMesh& mesh = byMaterial[m];
+  for (MeshPart& part : parts) {
+    TriangleMesh& mesh = part.mesh;
     if (mesh.triangles.empty()) continue;
     before += mesh.triangles.size();
     const MeshRepair repair = removeDegenerateTriangles(mesh);
@@ -259,7 +298,7 @@ ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& wh
     model.repair.removedVertices += repair.removedVertices;
     if (mesh.triangles.empty()) continue;
     mesh.name = file.stem().string();
-    model.parts.push_back(MeshPart{std::move(mesh), m < scene->mNumMaterials ? materialOf[m] : -1});
+    model.parts.push_back(std::move(part));
   }
   if (before == 0)
     throw Error(loc, "the mesh file " + quoted +
@@ -268,6 +307,84 @@ ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& wh
   if (model.parts.empty())
     throw Error(loc, "the mesh file " + quoted + " holds no valid triangle: all " +
                          std::to_string(before) + " are degenerate or have non-finite vertices");
+}
+
+glm::dmat4 toGlm(const aiMatrix4x4& m) {
+  // Assimp's matrices are row-major (a1 ... a4 the first row); GLM's are column-major.
+  return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4,
+                    m.b4, m.c4, m.d4);
+}
+
+}  // namespace
+
+ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& where,
+                          bool yUpToZUp) {
+  const SourceLoc loc = where.file.empty() ? SourceLoc{file.string(), 0, 0} : where;
+  if (ownReader(file)) return readOwn(file, loc, true, yUpToZUp);
+  Assimp::Importer importer;
+  GltfFacts facts;
+  const aiScene* scene = readScene(importer, file, loc, &facts);
+  ImportedModel model;
+  std::vector<int> materialOf;
+  importMaterials(*scene, file, loc, facts, model, materialOf);
+  // One part per material of the file, then one for meshes that name none.
+  std::vector<MeshPart> parts(scene->mNumMaterials + 1);
+  for (unsigned m = 0; m <= scene->mNumMaterials; ++m)
+    parts[m].material = m < scene->mNumMaterials ? materialOf[m] : -1;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (mesh == nullptr) continue;
+    const unsigned material =
+        mesh->mMaterialIndex < scene->mNumMaterials ? mesh->mMaterialIndex : scene->mNumMaterials;
+    appendAssimpMesh(*mesh, parts[material].mesh, yUpToZUp);
+  }
+  finishParts(parts, model, file, loc);
+  return model;
+}
+
+ImportedModel importGltfScene(const std::filesystem::path& file, const SourceLoc& where,
+                              bool yUpToZUp) {
+  const SourceLoc loc = where.file.empty() ? SourceLoc{file.string(), 0, 0} : where;
+  if (!isGltfFile(file))
+    throw Error(loc, "the glTF file '" + file.string() +
+                         "' is not a .gltf or .glb file; a gltf object takes glTF 2.0 files (use "
+                         "type: mesh for OBJ and PLY)");
+  Assimp::Importer importer;
+  GltfFacts facts;
+  const aiScene* scene = readScene(importer, file, loc, &facts, /*keepNodes=*/true);
+  ImportedModel model;
+  std::vector<int> materialOf;
+  importMaterials(*scene, file, loc, facts, model, materialOf);
+
+  // Depth first from the root, each node's world transform the parent's times its own.
+  std::vector<MeshPart> parts;
+  int unnamed = 0;
+  const auto visit = [&](const auto& self, const aiNode& node, const glm::dmat4& parent) -> void {
+    const glm::dmat4 world = parent * toGlm(node.mTransformation);
+    std::string name = node.mName.C_Str();
+    if (name.empty()) name = "node " + std::to_string(unnamed++);
+    // The meshes of this node, one part per material, in the order the node lists them.
+    std::vector<MeshPart> own;
+    for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+      if (node.mMeshes[k] >= scene->mNumMeshes || scene->mMeshes[node.mMeshes[k]] == nullptr)
+        continue;
+      const aiMesh& mesh = *scene->mMeshes[node.mMeshes[k]];
+      const int material =
+          mesh.mMaterialIndex < scene->mNumMaterials ? materialOf[mesh.mMaterialIndex] : -1;
+      auto it = std::find_if(own.begin(), own.end(),
+                             [&](const MeshPart& p) { return p.material == material; });
+      if (it == own.end()) {
+        own.push_back(MeshPart{TriangleMesh{}, material, name});
+        it = own.end() - 1;
+      }
+      appendAssimpMesh(mesh, it->mesh, yUpToZUp, &world);
+    }
+    for (MeshPart& part : own) parts.push_back(std::move(part));
+    for (unsigned c = 0; c < node.mNumChildren; ++c)
+      if (node.mChildren[c]) self(self, *node.mChildren[c], world);
+  };
+  if (scene->mRootNode) visit(visit, *scene->mRootNode, glm::dmat4(1.0));
+  finishParts(parts, model, file, loc);
   return model;
 }
 
@@ -304,17 +421,24 @@ void checkMeshFile(const std::filesystem::path& file, const SourceLoc& loc) {
 }
 
 const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
-                         const SourceLoc& loc) {
+                         const SourceLoc& loc, GltfFacts* facts, bool keepNodes) {
   checkMeshFile(file, loc);
   std::string quoted = "'";
   quoted.append(file.string()).append("'");
+  // A glTF's JSON first: its syntax errors located in the file, and extensions that would
+  // change the geometry refused rather than misread.
+  if (isGltfFile(file)) {
+    GltfFacts read = readGltfFacts(file, loc);
+    if (facts) *facts = std::move(read);
+  }
 
   // Parse and post-process.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
-                         aiProcess_PreTransformVertices | aiProcess_GenSmoothNormals |
-                         aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
+                         (keepNodes ? 0u : unsigned(aiProcess_PreTransformVertices)) |
+                         aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
+                         aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(file.string(), flags);
   if (scene == nullptr) {
     std::string reason = importer.GetErrorString();

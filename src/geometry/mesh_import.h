@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/source_loc.h"
+#include "geometry/gltf_facts.h"
 #include "geometry/triangle_mesh.h"
 
 namespace flypath::geometry {
@@ -38,21 +39,34 @@ struct ImportedMesh {
 ImportedMesh importMesh(const std::filesystem::path& file, const SourceLoc& where = {});
 
 // A material as a mesh file gives it: glTF 2.0's metallic-roughness (baseColorFactor and
-// baseColorTexture, metallicFactor, roughnessFactor, emissiveFactor) or OBJ/MTL's Kd and
-// map_Kd (roughness 1, not metallic: MTL's Phong exponents have no faithful GGX reading).
+// baseColorTexture, metallicFactor, roughnessFactor and metallicRoughnessTexture,
+// emissiveFactor and emissiveTexture x KHR_materials_emissive_strength, normalTexture,
+// alphaMode, alphaCutoff, doubleSided, KHR_texture_transform) or OBJ/MTL's Kd and map_Kd
+// (roughness 1, not metallic: MTL's Phong exponents have no faithful GGX reading; two-sided).
 struct ImportedMaterial {
   std::string name;
   glm::dvec3 color{0.8};     // linear base colour, each component in [0, 1]
-  std::string colorTexture;  // the texture multiplying `color`: a file path, or empty
+  std::string colorTexture;  // the texture multiplying `color` (and `alpha`): a path, or empty
   double roughness = 1.0;
   double metallic = 0.0;
-  glm::dvec3 emission{0.0};  // linear radiance
+  // glTF's metallicRoughnessTexture (linear; green multiplies roughness, blue metallic).
+  std::string metallicRoughnessTexture;
+  glm::dvec3 emission{0.0};     // linear radiance
+  std::string emissionTexture;  // sRGB, multiplying `emission`; or empty
+  std::string normalTexture;    // tangent-space normal map (glTF's convention); or empty
+  double normalScale = 1.0;     // scales the map's x and y
+  double alpha = 1.0;           // baseColorFactor's alpha
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  double alphaCutoff = 0.5;  // Mask: alpha below it is cut out
+  bool doubleSided = true;   // false: the back of each face is not there (glTF's culling)
+  TextureTransform colorTransform, metallicRoughnessTransform, normalTransform, emissionTransform;
 };
 
 // The triangles of a file that share one material.
 struct MeshPart {
   TriangleMesh mesh;
   int material = -1;  // index into ImportedModel::materials; -1: the file names none
+  std::string node;   // importGltfScene: the name of the node it belongs to
 };
 
 struct ImportedModel {
@@ -69,5 +83,14 @@ struct ImportedModel {
 // for a texture file that does not exist.
 ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& where = {},
                           bool yUpToZUp = false);
+
+// A glTF file as a scene: like importModel, but one part per (node, material) of every node
+// that holds a mesh, in the order of a depth-first walk of the node tree, each node's mesh
+// placed by its world transform (the product of the local transforms, matrix or
+// translation x rotation x scale, from the root down: glTF 2.0 section 3.5.3), then turned by
+// `yUpToZUp`. A mesh that several nodes use appears once per node. Throws as importModel does,
+// and Error at `where` for a file that is not glTF.
+ImportedModel importGltfScene(const std::filesystem::path& file, const SourceLoc& where = {},
+                              bool yUpToZUp = false);
 
 }  // namespace flypath::geometry

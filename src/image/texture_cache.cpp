@@ -22,6 +22,7 @@ struct TextureCache::Impl {
     OIIO::TextureSystem::TextureHandle* handle = nullptr;
     int channels = 3;
     bool srgb = false;
+    bool linear = false;  // as asked for by open()
   };
   OIIO::TextureSystem* system = nullptr;
   std::vector<Texture> textures;
@@ -34,16 +35,20 @@ TextureCache::TextureCache(int maxMemoryMB) : impl_(std::make_unique<Impl>()) {
   impl_->system->attribute("autotile", 64);
   impl_->system->attribute("accept_untiled", 1);
   impl_->system->attribute("max_memory_MB", float(maxMemoryMB));
+  // Colour as the file stores it, not multiplied by alpha: glTF's base colour and alpha are
+  // separate (a cut-out's colour is its colour), and OIIO would premultiply PNG and TIFF.
+  impl_->system->attribute("unassociatedalpha", 1);
 }
 
 TextureCache::~TextureCache() {
   OIIO::TextureSystem::destroy(impl_->system);
 }
 
-int TextureCache::open(const std::string& path, const SourceLoc& where, const std::string& what) {
+int TextureCache::open(const std::string& path, const SourceLoc& where, const std::string& what,
+                       bool linear) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   for (std::size_t i = 0; i < impl_->textures.size(); ++i)
-    if (impl_->textures[i].path == path) return int(i);
+    if (impl_->textures[i].path == path && impl_->textures[i].linear == linear) return int(i);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(where, what + " '" + path + "' does not exist");
@@ -59,7 +64,8 @@ int TextureCache::open(const std::string& path, const SourceLoc& where, const st
                            (message.empty() ? std::string() : ": " + message));
   }
   texture.channels = spec->nchannels;
-  texture.srgb = !spec->format.is_floating_point();
+  texture.linear = linear;
+  texture.srgb = !linear && !spec->format.is_floating_point();
   impl_->textures.push_back(texture);
   return int(impl_->textures.size() - 1);
 }

@@ -33,8 +33,11 @@ class TextureCache {
 
   // Opens `path` (any format OpenImageIO reads) as texture number N (returned; the same file
   // twice gives the same number). Throws Error at `where`, naming `what`, when it does not
-  // exist or cannot be read as an image.
-  int open(const std::string& path, const SourceLoc& where, const std::string& what);
+  // exist or cannot be read as an image. `linear`: the file holds data, not colour (normal
+  // and metallic-roughness maps), so 8- and 16-bit values are returned as they are, not
+  // decoded from sRGB.
+  int open(const std::string& path, const SourceLoc& where, const std::string& what,
+           bool linear = false);
 
   // The linear RGB of texture `texture` at (s, t) (s to the right, t down from the top row;
   // both wrap periodically), filtered over a footprint ds x dt in the same units (0: the

@@ -246,6 +246,21 @@ bool parseMesh(YamlDocument& doc, const MapReader& reader, const std::string& wh
   return true;
 }
 
+// A glTF file as a scene: its node tree, transforms and materials (geometry::importGltfScene).
+bool parseGltf(YamlDocument& doc, const MapReader& reader, const std::string& what,
+               scene::ObjectDescription& object) {
+  if (!parseMesh(doc, reader, what, object)) return false;
+  auto& shape = std::get<scene::MeshShape>(object.shape);
+  if (!geometry::isGltfFile(shape.file)) {
+    doc.error(reader.get("file"), what + ".file '" + reader.get("file").as<std::string>() +
+                                      "' is not a glTF file; a gltf object takes a .gltf or "
+                                      ".glb file (OBJ and PLY files are type: mesh)");
+    return false;
+  }
+  shape.nodes = true;
+  return true;
+}
+
 bool parseSphere(YamlDocument& doc, const MapReader& reader, const std::string& what,
                  scene::ObjectDescription& object) {
   object.kind = scene::ObjectKind::Sphere;
@@ -307,6 +322,7 @@ constexpr std::string_view kNurbsTorusKeys[] = {"tessellation", "center", "major
 constexpr std::string_view kRevolutionKeys[] = {"tessellation", "profile"};
 constexpr std::string_view kTerrainKeys[] = {"tessellation", "heights", "origin", "size"};
 constexpr std::string_view kMeshKeys[] = {"file", "y_up_to_z_up"};
+constexpr std::string_view kGltfKeys[] = {"file", "y_up_to_z_up"};
 constexpr std::string_view kSphereKeys[] = {"tessellation", "center", "radius"};
 constexpr std::string_view kPlaneKeys[] = {"point", "normal", "size"};
 
@@ -318,6 +334,7 @@ const ObjectType kObjectTypes[] = {
     {"revolution", kRevolutionKeys, parseRevolution},
     {"terrain", kTerrainKeys, parseTerrain},
     {"mesh", kMeshKeys, parseMesh},
+    {"gltf", kGltfKeys, parseGltf},
     {"sphere", kSphereKeys, parseSphere},
     {"plane", kPlaneKeys, parsePlane},
 };

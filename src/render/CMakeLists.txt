@@ -15,7 +15,9 @@ add_library(flypath_render
   pinhole_camera.cpp
   render_options.cpp
   renderer.cpp
-  specular_albedo.cpp)
+  specular_albedo.cpp
+  surface_textures.cpp
+  tangent_frames.cpp)
 target_include_directories(flypath_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_render
   PUBLIC flypath_scene flypath_geometry flypath_path flypath_core flypath_glm

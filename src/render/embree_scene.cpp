@@ -6,6 +6,8 @@
 #include <glm/common.hpp>
 
 #include "core/error.h"
+#include "render/surface_textures.h"
+#include "render/tangent_frames.h"
 
 namespace flypath::render {
 
@@ -21,7 +23,11 @@ bool finite(const glm::dvec3& p) {
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool exactSpheres) {
+EmbreeScene::~EmbreeScene() = default;
+
+EmbreeScene::EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool exactSpheres,
+                         const std::vector<ShadingMaterial>* materials,
+                         const image::TextureCache* textures) {
   scene_.reset(rtcNewScene(device.handle()));
   device.throwIfError("creating the scene");
   // Static geometry, medium quality: the BVH is built once per sequence and Embree's
@@ -39,7 +45,11 @@ EmbreeScene::EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool e
     if (exactSpheres && object.sphere)
       addSphere(device.handle(), object, int(i));
     else
-      addMesh(device.handle(), object, int(i));
+      addMesh(device.handle(), object, int(i),
+              materials && std::size_t(object.material) < materials->size()
+                  ? &(*materials)[std::size_t(object.material)]
+                  : nullptr,
+              textures);
     device.throwIfError(("adding object '" + object.name + "'").c_str());
   }
 
@@ -62,7 +72,8 @@ void EmbreeScene::attach(RTCGeometry geometry, GeometryRecord record) {
   records_.push_back(record);
 }
 
-void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, int objectIndex) {
+void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, int objectIndex,
+                          const ShadingMaterial* material, const image::TextureCache* textures) {
   const geometry::TriangleMesh& mesh = object.mesh;
   if (mesh.triangles.empty()) return;  // nothing to trace; Embree rejects empty buffers
   const std::size_t vertexCount = mesh.positions.size();
@@ -118,7 +129,31 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
     }
   }
 
+  if (material && material->normalTexture >= 0 && !buffers.uvs.empty())
+    buffers.tangents = vertexTangents(
+        buffers.positions.data(), buffers.normals.empty() ? nullptr : buffers.normals.data(),
+        buffers.uvs.data(), vertexCount, buffers.indices.data(), mesh.triangles.size());
+
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  if (material && needsSurfaceFilter(*material)) {
+    // Cut-outs and single-sided faces: hits are accepted or rejected by the filter, for
+    // camera, bounce and shadow rays alike.
+    buffers.filter = std::make_unique<SurfaceFilter>();
+    SurfaceFilter& filter = *buffers.filter;
+    filter.positions = buffers.positions.data();
+    filter.indices = buffers.indices.data();
+    filter.uvs = buffers.uvs.empty() ? nullptr : buffers.uvs.data();
+    filter.textures = textures;
+    filter.alphaTexture = material->colorTexture;
+    filter.alphaUv = material->colorUv;
+    filter.opacity = material->opacity;
+    filter.alphaCutoff = material->alphaCutoff;
+    filter.alphaMask = material->alphaMask;
+    filter.cullBackFaces = !material->doubleSided;
+    rtcSetGeometryUserData(geometry, buffers.filter.get());
+    rtcSetGeometryIntersectFilterFunction(geometry, filterSurfaceHits);
+    rtcSetGeometryOccludedFilterFunction(geometry, filterSurfaceHits);
+  }
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                              buffers.positions.data(), 0, 3 * sizeof(float), vertexCount);
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
@@ -134,6 +169,7 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
   record.indices = buffers.indices.data();
   record.normals = buffers.normals.empty() ? nullptr : buffers.normals.data();
   record.uvs = buffers.uvs.empty() ? nullptr : buffers.uvs.data();
+  record.tangents = buffers.tangents.empty() ? nullptr : buffers.tangents.data();
   buffers_.push_back(std::move(buffers));  // moving a vector keeps its storage in place
   attach(geometry, record);
   triangles_ += mesh.triangles.size();

@@ -16,10 +16,14 @@
 #include <embree3/rtcore.h>
 #include <glm/vec3.hpp>
 
+#include "image/texture_cache.h"
 #include "render/embree_device.h"
+#include "render/material_bsdf.h"
 #include "scene/scene.h"
 
 namespace flypath::render {
+
+struct SurfaceFilter;
 
 enum class GeometryKind : std::uint8_t { Triangles, Sphere };
 
@@ -36,6 +40,9 @@ struct GeometryRecord {
   const float* normals = nullptr;
   // Texture coordinates (2 floats per vertex; OpenGL's convention, v up) or null.
   const float* uvs = nullptr;
+  // Tangents for the material's normal map (4 floats per vertex: render/tangent_frames.h),
+  // or null when it has none.
+  const float* tangents = nullptr;
   // Sphere.
   glm::vec3 center{0.0f};
   float radius = 0.0f;
@@ -50,8 +57,13 @@ class EmbreeScene {
   // deterministically whatever the thread count). Call it inside the task arena whose
   // threads should build. Throws flypath::Error, located at the object, for a material index
   // out of range, an index out of range, a non-finite vertex or a bad sphere radius, and for
-  // any error Embree reports.
-  EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool exactSpheres);
+  // any error Embree reports. With `materials` (the shading materials of scene.materials),
+  // meshes whose material has a normal map get tangents, and cut-out or single-sided ones
+  // Embree filter functions (render/surface_textures.h) that look up `textures`.
+  EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool exactSpheres,
+              const std::vector<ShadingMaterial>* materials = nullptr,
+              const image::TextureCache* textures = nullptr);
+  ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
@@ -72,9 +84,12 @@ class EmbreeScene {
     std::vector<std::uint32_t> indices;
     std::vector<float> normals;
     std::vector<float> uvs;
+    std::vector<float> tangents;
+    std::unique_ptr<SurfaceFilter> filter;  // Embree's user data; its address stays put
   };
 
-  void addMesh(RTCDevice device, const scene::SceneObject& object, int objectIndex);
+  void addMesh(RTCDevice device, const scene::SceneObject& object, int objectIndex,
+               const ShadingMaterial* material, const image::TextureCache* textures);
   void addSphere(RTCDevice device, const scene::SceneObject& object, int objectIndex);
   void attach(RTCGeometry geometry, GeometryRecord record);
 

@@ -75,7 +75,9 @@ LightSampler::LightSampler(const scene::Scene& scene, EmbreeScene& embreeScene,
   for (unsigned id = 0; id < embreeScene.geometryCount(); ++id) {
     GeometryRecord& g = embreeScene.geometry(id);
     const ShadingMaterial& material = materials[g.material];
-    if (!material.emits) continue;
+    // Emitters whose emission varies over the surface (a texture) or that may be cut out are
+    // found by BSDF sampling alone: their light samples would need the texture.
+    if (!material.emits || material.emissionTexture >= 0 || material.alphaMask) continue;
     g.emitterOffset = int(emitters_.size());
     for (std::uint32_t prim = 0; prim < g.primitiveCount; ++prim) {
       float area;

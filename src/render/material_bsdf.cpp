@@ -1,5 +1,6 @@
 #include "render/material_bsdf.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -43,18 +44,29 @@ ShadingMaterial makeShadingMaterial(const scene::Material& material, const std::
     fail("metallic is " + std::to_string(material.metallic) + "; it must lie in [0, 1]");
 
   ShadingMaterial m;
-  m.color = glm::vec3(material.color);
-  m.roughness = float(material.roughness);
-  m.metallic = float(material.metallic);
   m.emission = glm::vec3(material.emission);
   m.emits = m.emission.x > 0.0f || m.emission.y > 0.0f || m.emission.z > 0.0f;
+  m.normalScale = float(material.normalScale);
+  m.opacity = float(std::clamp(material.alpha, 0.0, 1.0));
+  m.alphaMask = material.alphaMask;
+  m.alphaCutoff = float(material.alphaCutoff);
+  m.doubleSided = material.doubleSided;
+  return withSurface(m, glm::vec3(material.color), float(material.roughness),
+                     float(material.metallic));
+}
+
+ShadingMaterial withSurface(const ShadingMaterial& material, const glm::vec3& color,
+                            float roughness, float metallic) {
+  ShadingMaterial m = material;
+  m.roughness = roughness;
+  m.metallic = metallic;
   m.alpha = ggx::alphaFromRoughness(m.roughness);
   m.coatWeight = 1.0f - m.roughness;
   m.row = SpecularAlbedo::row(m.roughness);
   const SpecularAlbedo::Terms average = SpecularAlbedo::instance().average(m.row);
   m.coatAverage = m.coatWeight * (kCoatF0 * average.a + average.b);
   m.metalAverage = average.a + average.b;
-  return withColor(m, m.color);
+  return withColor(m, color);
 }
 
 ShadingMaterial withColor(const ShadingMaterial& material, const glm::vec3& color) {

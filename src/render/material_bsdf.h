@@ -44,11 +44,38 @@ struct ShadingMaterial {
   glm::vec3 multipleScatterTint{0.0f};  // Kulla-Conty's F_avg^2 E_avg / (1 - F_avg (1 - E_avg))
   // The texture multiplying `color` (an index into the renderer's image::TextureCache), or -1.
   int colorTexture = -1;
+  // glTF's other maps (render/surface_textures.h), each an index or -1: metallic-roughness
+  // (linear), emission (sRGB) and the tangent-space normal map (linear).
+  int metallicRoughnessTexture = -1;
+  int emissionTexture = -1;
+  int normalTexture = -1;
+  float normalScale = 1.0f;
+  // Each map's KHR_texture_transform as the affine map from the mesh's (u, v) to the texture
+  // lookup's (s, t): s = m[0] u + m[1] v + m[2], t = m[3] u + m[4] v + m[5]. The default is
+  // (u, 1 - v): OpenGL's v runs up from the bottom row, OpenImageIO's t down from the top.
+  struct UvMap {
+    float m[6] = {1.0f, 0.0f, 0.0f, 0.0f, -1.0f, 1.0f};
+  };
+  UvMap colorUv, metallicRoughnessUv, emissionUv, normalUv;
+  // Cut-outs and culling, applied by the Embree filter functions (surface_textures.h).
+  float opacity = 1.0f;  // alpha (x the colour texture's alpha where it has one)
+  bool alphaMask = false;
+  float alphaCutoff = 0.5f;
+  bool doubleSided = true;
+  bool textured() const {
+    return colorTexture >= 0 || metallicRoughnessTexture >= 0 || emissionTexture >= 0 ||
+           normalTexture >= 0;
+  }
 };
 
 // `material` with its colour replaced by `color` (each component in [0, 1]) and the terms
 // that depend on it updated: a textured material at one shading point.
 ShadingMaterial withColor(const ShadingMaterial& material, const glm::vec3& color);
+
+// `material` with colour, roughness and metallic replaced (each in [0, 1]) and every derived
+// term updated: a material whose metallic-roughness map varies over the surface.
+ShadingMaterial withSurface(const ShadingMaterial& material, const glm::vec3& color,
+                            float roughness, float metallic);
 
 // Throws flypath::Error, located at the scene file and naming the material, when a colour or
 // emission component is negative or not finite, a colour component exceeds 1, or roughness

@@ -8,6 +8,7 @@
 
 #include "render/sampler.h"
 #include "render/sampling_warps.h"
+#include "render/surface_textures.h"
 #include "render/triangle_hit.h"
 
 namespace flypath::render {
@@ -314,8 +315,13 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
     // An interpolated normal that faces away from the viewer has no meaningful hemisphere.
     if (glm::dot(s.ns, wo) <= 0.0f) s.ns = ng;
     ShadingMaterial textured;
-    if (base->colorTexture >= 0 && g.uvs && scene_.textures) {
-      textured = withColor(*base, base->color * textureColor(frame, path, g, *base, s.ng));
+    if (base->textured() && g.uvs && scene_.textures) {
+      // The ray cone's width at the hit (surface_textures.h: the footprint rule).
+      const float cosine = std::max(std::abs(glm::dot(s.ng, path.direction)), 1e-3f);
+      const float footprint = (path.travelled + path.t) * frame.pixelSpread / std::sqrt(cosine);
+      textured = texturedMaterial(*scene_.textures, *base, g, path.primID, path.u, path.v,
+                                  footprint, s.ng, s.ns);
+      if (glm::dot(s.ns, wo) <= 0.0f) s.ns = ng;  // a normal map bent it away from the viewer
       base = &textured;
     }
     const ShadingMaterial& material = *base;
@@ -406,35 +412,6 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
     path.bsdfPdf = next.pdf;
     continuing_.push_back(index);
   }
-}
-
-glm::vec3 PathTracer::textureColor(const FrameContext& frame, const Path& path,
-                                   const GeometryRecord& g, const ShadingMaterial& material,
-                                   const glm::vec3& ng) const {
-  const std::uint32_t* tri = g.indices + 3 * std::size_t(path.primID);
-  const auto uvAt = [&](int k) {
-    const float* p = g.uvs + 2 * std::size_t(tri[k]);
-    return glm::vec2(p[0], p[1]);
-  };
-  const auto positionAt = [&](int k) { return readVec3(g.positions + 3 * std::size_t(tri[k])); };
-  const glm::vec2 uv0 = uvAt(0), uv1 = uvAt(1), uv2 = uvAt(2);
-  const float w = 1.0f - path.u - path.v;
-  const glm::vec2 uv = w * uv0 + path.u * uv1 + path.v * uv2;
-  // Footprint: the camera ray's cone, (distance travelled) x (pixel angle) wide, widened by
-  // 1 / sqrt(|cos|) on a slanted surface (the geometric mean of the footprint ellipse's axes),
-  // in texture units by the triangle's sqrt(uv area / world area).
-  const glm::vec3 p0 = positionAt(0);
-  const float worldArea = glm::length(glm::cross(positionAt(1) - p0, positionAt(2) - p0));
-  const glm::vec2 e1 = uv1 - uv0, e2 = uv2 - uv0;
-  const float uvArea = std::abs(e1.x * e2.y - e1.y * e2.x);
-  const float scale = worldArea > 0.0f ? std::sqrt(uvArea / worldArea) : 0.0f;
-  const float cosine = std::max(std::abs(glm::dot(ng, path.direction)), 1e-3f);
-  const float width = (path.travelled + path.t) * frame.pixelSpread / std::sqrt(cosine);
-  const float footprint = width * scale;
-  float rgb[3];
-  // OpenGL's v runs up from the bottom row; OpenImageIO's t down from the top.
-  scene_.textures->lookup(material.colorTexture, uv.x, 1.0f - uv.y, footprint, footprint, rgb);
-  return glm::clamp(glm::vec3(rgb[0], rgb[1], rgb[2]), glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
 glm::vec3 PathTracer::escapedRadiance(const glm::vec3& direction, float bsdfPdf) const {

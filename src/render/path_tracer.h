@@ -52,7 +52,7 @@ struct SceneContext {
   const LightSampler* lights = nullptr;
   // When present, the environment replaces the background.
   const EnvironmentLight* environment = nullptr;
-  // The textures materials name (ShadingMaterial::colorTexture), or null when none does.
+  // The textures materials name (ShadingMaterial's maps), or null when none does.
   const image::TextureCache* textures = nullptr;
   glm::vec3 background{0.0f};
 };
@@ -133,11 +133,6 @@ class PathTracer {
   // weighted against its light sample (bsdfPdf: the density of the BSDF sample; 0 for camera
   // rays), or the constant background.
   glm::vec3 escapedRadiance(const glm::vec3& direction, float bsdfPdf) const;
-  // The colour texture of `material` at the hit of `path` on triangle geometry `g` (whose
-  // unit geometric normal is `ng`), filtered over the footprint of the path's ray cone.
-  glm::vec3 textureColor(const FrameContext& frame, const Path& path, const GeometryRecord& g,
-                         const ShadingMaterial& material, const glm::vec3& ng) const;
-
   const SceneContext& scene_;
   std::vector<Path> paths_;      // one per pixel of the tile, row by row
   std::vector<int> active_;      // paths whose ray has been traced and is to be shaded

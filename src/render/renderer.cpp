@@ -19,10 +19,36 @@
 #include "render/path_tracer.h"
 #include "render/pinhole_camera.h"
 #include "render/sampler.h"
+#include "render/surface_textures.h"
 
 namespace flypath::render {
 
 using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// The shading material of `material` with its textures opened in `textures`.
+ShadingMaterial texturedShadingMaterial(const scene::Material& material, const std::string& file,
+                                        image::TextureCache& textures) {
+  ShadingMaterial m = makeShadingMaterial(material, file);
+  const auto open = [&](const std::string& path, const char* what, bool linear) {
+    return path.empty() ? -1
+                        : textures.open(path, SourceLoc{file, 0, 0},
+                                        "material '" + material.name + "': the " + what, linear);
+  };
+  m.colorTexture = open(material.colorTexture, "texture", false);
+  m.metallicRoughnessTexture =
+      open(material.metallicRoughnessTexture, "metallic-roughness texture", true);
+  m.emissionTexture = open(material.emissionTexture, "emission texture", false);
+  m.normalTexture = open(material.normalTexture, "normal map", true);
+  m.colorUv = uvMap(material.colorTransform);
+  m.metallicRoughnessUv = uvMap(material.metallicRoughnessTransform);
+  m.emissionUv = uvMap(material.emissionTransform);
+  m.normalUv = uvMap(material.normalTransform);
+  return m;
+}
+
+}  // namespace
 
 // Declared in the order of construction; destroyed in reverse, so the per-thread tracers go
 // before the scene they trace and the scene before its device.
@@ -33,18 +59,15 @@ struct Renderer::Impl {
         arena(settings.threads),
         device(options.isa) {
     materials.reserve(scene.materials.size());
-    for (const scene::Material& material : scene.materials) {
-      materials.push_back(makeShadingMaterial(material, scene.file));
-      if (!material.colorTexture.empty())
-        materials.back().colorTexture =
-            textures.open(material.colorTexture, SourceLoc{scene.file, 0, 0},
-                          "material '" + material.name + "': the texture");
-    }
+    for (const scene::Material& material : scene.materials)
+      materials.push_back(texturedShadingMaterial(material, scene.file, textures));
 
     const Clock::time_point start = Clock::now();
     // Inside the arena, so that Embree's TBB-parallel build uses the requested threads.
-    arena.execute(
-        [&] { embreeScene = std::make_unique<EmbreeScene>(device, scene, options.exactSpheres); });
+    arena.execute([&] {
+      embreeScene =
+          std::make_unique<EmbreeScene>(device, scene, options.exactSpheres, &materials, &textures);
+    });
     stats.sceneBuildSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     lights = std::make_unique<LightSampler>(scene, *embreeScene, materials);
     environment = EnvironmentLight(scene.environment, options.sampleEnvironment);

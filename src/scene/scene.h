@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/source_loc.h"
@@ -44,6 +45,29 @@ struct Material {
   // A texture that multiplies `color` (image/texture_cache.h: sRGB for 8- and 16-bit files,
   // linear for float ones), looked up at the mesh's texture coordinates; a path, or empty.
   std::string colorTexture;
+  // The maps of glTF's metallic-roughness material (paths, or empty): green x roughness and
+  // blue x metallic (linear); an sRGB texture multiplying `emission`; a tangent-space normal
+  // map (+x along the texture's u, +y along its v, +z out; x and y scaled by normalScale).
+  std::string metallicRoughnessTexture;
+  std::string emissionTexture;
+  std::string normalTexture;
+  double normalScale = 1.0;
+  // Cut-outs (glTF's alphaMode MASK): where alpha (x the colour texture's alpha) is below
+  // alphaCutoff the surface is not there, for every ray.
+  double alpha = 1.0;
+  bool alphaMask = false;
+  double alphaCutoff = 0.5;
+  // False: a face exists only from the side its counter-clockwise winding faces (glTF's
+  // doubleSided false, back faces culled); rays reach through its back.
+  bool doubleSided = true;
+  // Each texture's KHR_texture_transform: applied to (u, 1 - v), the image's coordinates from
+  // its top-left corner: (s, t) = offset + rotate(rotation) (scale * (u, 1 - v)).
+  struct TextureTransform {
+    glm::dvec2 offset{0.0};
+    double rotation = 0.0;  // radians
+    glm::dvec2 scale{1.0};
+  };
+  TextureTransform colorTransform, metallicRoughnessTransform, emissionTransform, normalTransform;
 };
 
 enum class LightType { Sun, Point };

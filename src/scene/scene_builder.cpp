@@ -1,5 +1,6 @@
 #include "scene/scene_builder.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -27,36 +28,70 @@ void finishMesh(SceneObject& object, const ObjectDescription& description) {
     throw Error(description.source, object.name + " has no triangles to render");
 }
 
+Material::TextureTransform sceneTransform(const geometry::TextureTransform& t) {
+  return Material::TextureTransform{t.offset, t.rotation, t.scale};
+}
+
+// The scene material for a mesh file's material.
+Material sceneMaterial(const geometry::ImportedMaterial& imported, const std::string& name) {
+  Material material;
+  material.name = name;
+  material.color = imported.color;
+  material.roughness = imported.roughness;
+  material.metallic = imported.metallic;
+  material.emission = imported.emission;
+  material.colorTexture = imported.colorTexture;
+  material.metallicRoughnessTexture = imported.metallicRoughnessTexture;
+  material.emissionTexture = imported.emissionTexture;
+  material.normalTexture = imported.normalTexture;
+  material.normalScale = imported.normalScale;
+  material.alpha = imported.alpha;
+  material.alphaMask = imported.alphaMode == geometry::AlphaMode::Mask;
+  material.alphaCutoff = imported.alphaCutoff;
+  material.doubleSided = imported.doubleSided;
+  material.colorTransform = sceneTransform(imported.colorTransform);
+  material.metallicRoughnessTransform = sceneTransform(imported.metallicRoughnessTransform);
+  material.emissionTransform = sceneTransform(imported.emissionTransform);
+  material.normalTransform = sceneTransform(imported.normalTransform);
+  return material;
+}
+
 // A mesh object that names no material takes the file's (OBJ/MTL, glTF): one scene object
 // per material of the file, each with a scene material made from the file's, appended to
-// `materials`. Parts with no material in the file get the default material.
+// `materials`. Parts with no material in the file get the default material. A `gltf` object
+// gives one scene object per node and material, named "name/node"; with a `material` every
+// part takes that one instead.
 std::vector<SceneObject> buildMaterialMeshes(const ObjectDescription& description,
                                              const MeshShape& shape,
                                              std::vector<Material>& materials) {
   geometry::ImportedModel model =
-      geometry::importModel(shape.file, description.source, shape.yUpToZUp);
-  std::vector<int> sceneMaterial(model.materials.size());
-  for (std::size_t m = 0; m < model.materials.size(); ++m) {
-    const geometry::ImportedMaterial& imported = model.materials[m];
-    Material material;
-    material.name =
-        description.name + "/" + (imported.name.empty() ? std::to_string(m) : imported.name);
-    material.color = imported.color;
-    material.roughness = imported.roughness;
-    material.metallic = imported.metallic;
-    material.emission = imported.emission;
-    material.colorTexture = imported.colorTexture;
-    sceneMaterial[m] = int(materials.size());
-    materials.push_back(material);
-  }
+      shape.nodes ? geometry::importGltfScene(shape.file, description.source, shape.yUpToZUp)
+                  : geometry::importModel(shape.file, description.source, shape.yUpToZUp);
+  const bool own = description.material != 0;
+  std::vector<int> materialIndex(model.materials.size());
+  if (!own)
+    for (std::size_t m = 0; m < model.materials.size(); ++m) {
+      const geometry::ImportedMaterial& imported = model.materials[m];
+      materialIndex[m] = int(materials.size());
+      materials.push_back(sceneMaterial(
+          imported,
+          description.name + "/" + (imported.name.empty() ? std::to_string(m) : imported.name)));
+    }
   std::vector<SceneObject> objects;
   for (geometry::MeshPart& part : model.parts) {
     SceneObject object;
     object.name = description.name;
-    if (model.parts.size() > 1 && part.material >= 0)
+    if (shape.nodes) object.name += "/" + part.node;
+    const bool several =
+        shape.nodes
+            ? std::count_if(model.parts.begin(), model.parts.end(),
+                            [&](const geometry::MeshPart& p) { return p.node == part.node; }) > 1
+            : model.parts.size() > 1;
+    if (several && part.material >= 0)
       object.name += " (" + model.materials[std::size_t(part.material)].name + ")";
     object.kind = description.kind;
-    object.material = part.material >= 0 ? sceneMaterial[std::size_t(part.material)] : 0;
+    object.material = own ? description.material
+                          : (part.material >= 0 ? materialIndex[std::size_t(part.material)] : 0);
     object.source = description.source;
     object.mesh = std::move(part.mesh);
     finishMesh(object, description);
@@ -159,7 +194,7 @@ Scene buildScene(const SceneDescription& description, const BuildProgress& progr
     const ObjectDescription& object = description.objects[i];
     try {
       const auto* mesh = std::get_if<MeshShape>(&object.shape);
-      if (mesh && object.material == 0) {
+      if (mesh && (object.material == 0 || mesh->nodes)) {
         for (SceneObject& part : buildMaterialMeshes(object, *mesh, scene.materials))
           scene.objects.push_back(std::move(part));
       } else {

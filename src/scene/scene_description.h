@@ -38,6 +38,9 @@ struct MeshShape {
   // glTF is y-up: turn (x, y, z) -> (x, -z, y) before the object's transform (Blender's
   // importer rotation).
   bool yUpToZUp = false;
+  // A `gltf` object: the file's node tree, one scene object per node (and material) with a
+  // mesh, instead of one object for the whole file.
+  bool nodes = false;
 };
 
 struct SphereShape {

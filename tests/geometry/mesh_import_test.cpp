@@ -272,12 +272,12 @@ TEST(ModelImport, MissingTextureAndBrokenGltfAreLocatedErrors) {
     importModel(folder / "broken.gltf", where);
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
-    const std::string text = e.what();
-    EXPECT_EQ(text.rfind("s.yaml:4:5: error: cannot load the mesh file '" +
-                             (folder / "broken.gltf").string() + "': ",
-                         0),
-              0u)
-        << text;
+    // Located in the glTF file itself (gltf_scene_test.cpp has the other JSON errors).
+    EXPECT_EQ(std::string(e.what()),
+              (folder / "broken.gltf").string() +
+                  ":1:42: error: the glTF file is not valid JSON: syntax error while parsing "
+                  "value - unexpected end of input; expected '[', '{', or a literal; a .gltf is "
+                  "one JSON object (glTF 2.0)");
   }
   fs::remove_all(folder);
 }

@@ -63,4 +63,47 @@ inline void writeGltfQuad(const std::filesystem::path& gltf, const std::string& 
   std::ofstream(gltf) << json;
 }
 
+// A glTF file around the same quad (mesh 0, its one primitive using material 0), with the
+// JSON pieces given as written: `materials` and `images` are JSON arrays (textures[i] takes
+// images[i]), `nodes` the node array, `sceneNodes` the scene's root list, `extra` further
+// top-level members ("\"extensionsRequired\": [...]," and the like, ending in a comma).
+inline void writeGltfFile(const std::filesystem::path& gltf, const std::string& materials,
+                          const std::string& images = "[]",
+                          const std::string& nodes = R"([{"mesh": 0}])",
+                          const std::string& sceneNodes = "[0]", const std::string& extra = "") {
+  // The buffer of writeGltfQuad, without its JSON.
+  const float factor[4] = {1, 1, 1, 1};
+  writeGltfQuad(gltf, "", factor);
+  std::filesystem::path binPath = gltf;
+  binPath.replace_extension(".bin");
+  std::string textures = "[";
+  int count = 0;
+  for (std::size_t i = images.find("{"); i != std::string::npos; i = images.find("{", i + 1)) {
+    textures += std::string(count > 0 ? ", " : "") + "{\"source\": " + std::to_string(count) + "}";
+    ++count;
+  }
+  textures += "]";
+  std::string json = "{\n  \"asset\": {\"version\": \"2.0\"},\n  " + extra +
+                     "\n  \"scene\": 0, \"scenes\": [{\"nodes\": " + sceneNodes +
+                     "}],\n  \"nodes\": " + nodes + ",\n";
+  json +=
+      R"(  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                              "indices": 3, "material": 0}]}],
+)";
+  json += "  \"materials\": " + materials + ",\n";
+  if (count > 0) json += "  \"textures\": " + textures + ", \"images\": " + images + ",\n";
+  json += R"(  "buffers": [{"byteLength": 140, "uri": ")" + binPath.filename().string() + R"("}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                  {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+                  {"buffer": 0, "byteOffset": 96, "byteLength": 32},
+                  {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                 "min": [-1, -1, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
+                {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}]
+})";
+  std::ofstream(gltf) << json;
+}
+
 }  // namespace flypath::testing

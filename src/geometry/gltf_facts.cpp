@@ -1,0 +1,246 @@
+#include "geometry/gltf_facts.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+
+namespace flypath::geometry {
+
+namespace {
+
+using nlohmann::json;
+
+std::string quotedPath(const std::filesystem::path& file) {
+  return "'" + file.string() + "'";
+}
+
+// The 1-based line and column of byte `offset` (0-based) of `text`.
+SourceLoc locationOf(const std::filesystem::path& file, const std::string& text,
+                     std::size_t offset) {
+  offset = std::min(offset, text.size());
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return SourceLoc{file.string(), line, column};
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at line 1,
+// column 44: " prefix (flypath says where itself).
+std::string parseReason(const json::parse_error& e) {
+  std::string what = e.what();
+  const std::size_t column = what.find("column ");
+  if (column != std::string::npos) {
+    const std::size_t colon = what.find(": ", column);
+    if (colon != std::string::npos) return what.substr(colon + 2);
+  }
+  const std::size_t bracket = what.find("] ");
+  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+}
+
+std::uint32_t littleEndian32(const unsigned char* bytes) {
+  return std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8 | std::uint32_t(bytes[2]) << 16 |
+         std::uint32_t(bytes[3]) << 24;
+}
+
+// The JSON text of a .glb (binary glTF: 12-byte header, then the JSON chunk).
+std::string glbJson(const std::filesystem::path& file, const std::string& bytes,
+                    const SourceLoc& where) {
+  const auto fail = [&](const std::string& what) {
+    throw Error(where, "the glTF file " + quotedPath(file) + " is not a valid .glb: " + what);
+  };
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  if (bytes.size() < 20) fail("it is shorter than a .glb header (20 bytes)");
+  if (std::memcmp(data, "glTF", 4) != 0) fail("it does not start with the magic 'glTF'");
+  if (littleEndian32(data + 4) != 2)
+    fail("its container version is " + std::to_string(littleEndian32(data + 4)) +
+         "; flypath reads glTF 2.0");
+  const std::uint32_t length = littleEndian32(data + 12);
+  if (littleEndian32(data + 16) != 0x4E4F534Au) fail("its first chunk is not the JSON chunk");
+  if (std::uint64_t(length) + 20 > bytes.size())
+    fail("its JSON chunk claims " + std::to_string(length) + " bytes but the file has only " +
+         std::to_string(bytes.size() - 20) + " after the header");
+  return bytes.substr(20, length);
+}
+
+// Where the string `needle` ("\"name\"") first occurs in `text` after `from`; npos if not.
+std::size_t findAfter(const std::string& text, const std::string& needle, std::size_t from) {
+  return from == std::string::npos ? std::string::npos : text.find(needle, from);
+}
+
+double number(const json& object, const char* key, double fallback) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_number() ? it->get<double>() : fallback;
+}
+
+TextureTransform textureTransform(const json& textureInfo) {
+  TextureTransform transform;
+  if (!textureInfo.is_object()) return transform;
+  const auto extensions = textureInfo.find("extensions");
+  if (extensions == textureInfo.end() || !extensions->is_object()) return transform;
+  const auto khr = extensions->find("KHR_texture_transform");
+  if (khr == extensions->end() || !khr->is_object()) return transform;
+  const auto pair = [&](const char* key, glm::dvec2 fallback) {
+    const auto it = khr->find(key);
+    if (it == khr->end() || !it->is_array() || it->size() != 2 || !(*it)[0].is_number() ||
+        !(*it)[1].is_number())
+      return fallback;
+    return glm::dvec2((*it)[0].get<double>(), (*it)[1].get<double>());
+  };
+  transform.offset = pair("offset", glm::dvec2(0.0));
+  transform.scale = pair("scale", glm::dvec2(1.0));
+  transform.rotation = number(*khr, "rotation", 0.0);
+  return transform;
+}
+
+GltfMaterialFacts materialFacts(const json& material) {
+  GltfMaterialFacts facts;
+  if (!material.is_object()) return facts;
+  if (const auto name = material.find("name"); name != material.end() && name->is_string())
+    facts.name = name->get<std::string>();
+  const json empty = json::object();
+  const auto member = [&](const json& object, const char* key) -> const json& {
+    const auto it = object.find(key);
+    return it != object.end() && it->is_object() ? *it : empty;
+  };
+  const json& pbr = member(material, "pbrMetallicRoughness");
+  if (const auto factor = pbr.find("baseColorFactor");
+      factor != pbr.end() && factor->is_array() && factor->size() == 4)
+    for (int c = 0; c < 4; ++c)
+      if ((*factor)[c].is_number()) facts.baseColorFactor[c] = (*factor)[c].get<double>();
+  facts.baseColor = textureTransform(member(pbr, "baseColorTexture"));
+  facts.metallicRoughness = textureTransform(member(pbr, "metallicRoughnessTexture"));
+  facts.normal = textureTransform(member(material, "normalTexture"));
+  facts.normalScale = number(member(material, "normalTexture"), "scale", 1.0);
+  facts.emissive = textureTransform(member(material, "emissiveTexture"));
+  if (const auto mode = material.find("alphaMode"); mode != material.end() && mode->is_string()) {
+    if (*mode == "MASK") facts.alphaMode = AlphaMode::Mask;
+    if (*mode == "BLEND") facts.alphaMode = AlphaMode::Blend;
+  }
+  facts.alphaCutoff = number(material, "alphaCutoff", 0.5);
+  if (const auto sided = material.find("doubleSided");
+      sided != material.end() && sided->is_boolean())
+    facts.doubleSided = sided->get<bool>();
+  facts.emissiveStrength =
+      number(member(member(material, "extensions"), "KHR_materials_emissive_strength"),
+             "emissiveStrength", 1.0);
+  return facts;
+}
+
+// What a required extension that flypath cannot honour would change, for the message.
+std::string extensionKind(const std::string& name) {
+  if (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression")
+    return "compressed geometry";
+  if (name == "KHR_mesh_quantization") return "quantized geometry";
+  if (name == "KHR_texture_basisu" || name == "EXT_texture_webp")
+    return "textures in a format flypath does not read";
+  return "not implemented by flypath";
+}
+
+}  // namespace
+
+const std::vector<std::string>& supportedRequiredGltfExtensions() {
+  static const std::vector<std::string> names = {"KHR_materials_emissive_strength",
+                                                 "KHR_texture_transform"};
+  return names;
+}
+
+bool isGltfFile(const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return extension == ".gltf" || extension == ".glb";
+}
+
+GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& where) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw IoError(where,
+                  "cannot read the glTF file " + quotedPath(file) + ": " + std::strerror(error));
+  }
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  const bool binary = extension == ".glb";
+  const std::string text = binary ? glbJson(file, bytes, where) : bytes;
+
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::parse_error& e) {
+    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    if (binary)
+      throw Error(where, "the glTF file " + quotedPath(file) +
+                             ": its JSON chunk does not parse at byte " + std::to_string(offset) +
+                             ": " + parseReason(e));
+    throw Error(locationOf(file, text, offset),
+                "the glTF file is not valid JSON: " + parseReason(e) +
+                    "; a .gltf is one JSON object (glTF 2.0)");
+  }
+  const SourceLoc top = binary ? where : SourceLoc{file.string(), 1, 1};
+  if (!document.is_object())
+    throw Error(top, "the glTF file " + quotedPath(file) +
+                         " holds JSON that is not an object; a glTF file is one JSON object "
+                         "with 'asset', 'meshes', 'nodes', ...");
+
+  // asset.version: "2.0" (or a later 2.x, which readers of 2.0 read).
+  const auto asset = document.find("asset");
+  std::string version;
+  if (asset != document.end() && asset->is_object())
+    if (const auto v = asset->find("version"); v != asset->end() && v->is_string())
+      version = v->get<std::string>();
+  if (version.rfind("2.", 0) != 0) {
+    const std::size_t at = text.find("\"asset\"");
+    throw Error(binary || at == std::string::npos ? top : locationOf(file, text, at),
+                "the glTF file " + quotedPath(file) +
+                    (version.empty() ? std::string(" has no asset.version")
+                                     : " is glTF version '" + version + "'") +
+                    "; flypath reads glTF 2.0");
+  }
+
+  // Required extensions: one flypath cannot honour would change what the file means.
+  if (const auto required = document.find("extensionsRequired");
+      required != document.end() && required->is_array()) {
+    const std::vector<std::string>& supported = supportedRequiredGltfExtensions();
+    std::vector<Diagnostic> problems;
+    for (const json& entry : *required) {
+      if (!entry.is_string()) continue;
+      const std::string name = entry.get<std::string>();
+      if (std::find(supported.begin(), supported.end(), name) != supported.end()) continue;
+      const std::size_t at =
+          findAfter(text, "\"" + name + "\"", text.find("\"extensionsRequired\""));
+      std::string list;
+      for (const std::string& s : supported) list += (list.empty() ? "" : ", ") + s;
+      problems.push_back(Diagnostic{
+          binary || at == std::string::npos ? where : locationOf(file, text, at),
+          "the glTF file " + quotedPath(file) + " requires the extension '" + name + "' (" +
+              extensionKind(name) + "), which flypath cannot read; it reads files that require " +
+              list + " or nothing, so export the file without '" + name + "'"});
+    }
+    if (!problems.empty()) throw Error(std::move(problems));
+  }
+
+  GltfFacts facts;
+  if (const auto materials = document.find("materials");
+      materials != document.end() && materials->is_array())
+    for (const json& material : *materials) facts.materials.push_back(materialFacts(material));
+  return facts;
+}
+
+}  // namespace flypath::geometry

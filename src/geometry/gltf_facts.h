@@ -1,0 +1,68 @@
+#pragma once
+
+// What flypath reads from a glTF 2.0 file's JSON itself, beside Assimp (which reads the
+// geometry, the node tree and the textures' images): the checks that come before Assimp sees
+// the file (JSON syntax, glTF version, extensions the file requires), located in the file,
+// and the material values Assimp 5.2 hands over only in a converted form or not at all
+// (KHR_texture_transform as written, KHR_materials_emissive_strength, alphaMode and
+// alphaCutoff, doubleSided, the normal texture's scale).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/source_loc.h"
+
+namespace flypath::geometry {
+
+// KHR_texture_transform of one texture reference, in glTF's own texture coordinates (origin
+// at the image's top-left, v down): uv' = translate(offset) rotate(rotation) scale(scale) uv,
+// the rotation in radians, counter-clockwise in the image as the extension defines it.
+struct TextureTransform {
+  glm::dvec2 offset{0.0};
+  double rotation = 0.0;
+  glm::dvec2 scale{1.0};
+  bool identity() const {
+    return offset == glm::dvec2(0.0) && rotation == 0.0 && scale == glm::dvec2(1.0);
+  }
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// One entry of the file's `materials`, as the JSON says it (the specification's defaults
+// where it says nothing).
+struct GltfMaterialFacts {
+  std::string name;
+  glm::dvec4 baseColorFactor{1.0};
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  double alphaCutoff = 0.5;
+  bool doubleSided = false;
+  double emissiveStrength = 1.0;  // KHR_materials_emissive_strength
+  double normalScale = 1.0;       // normalTexture.scale
+  TextureTransform baseColor, metallicRoughness, normal, emissive;
+};
+
+struct GltfFacts {
+  std::vector<GltfMaterialFacts> materials;
+};
+
+// The glTF extensions a file may require and still be read: they change materials only.
+// Anything else in `extensionsRequired` (KHR_draco_mesh_compression, EXT_meshopt_compression,
+// KHR_mesh_quantization, KHR_texture_basisu, ...) is an error.
+const std::vector<std::string>& supportedRequiredGltfExtensions();
+
+// True for .gltf and .glb (any case).
+bool isGltfFile(const std::filesystem::path& file);
+
+// Reads the JSON of `file` (a .gltf, or the JSON chunk of a .glb) and checks it before Assimp
+// does. Throws flypath::Error for: JSON that does not parse (at its line and column in a
+// .gltf, at its byte in a .glb's chunk), a malformed .glb header, a top level that is not an
+// object, an `asset.version` that is not 2.x, and an extension in `extensionsRequired` that
+// is not supported (at that name in the file). Errors without a place in the file are
+// located at `where`.
+GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& where);
+
+}  // namespace flypath::geometry
