@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <numbers>
@@ -13,6 +14,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
 #include "support/gltf_quad.h"
@@ -422,6 +424,80 @@ TEST_F(GltfRender, EveryMapIsByteIdenticalAcrossThreads) {
   const auto one = contents(work_ / "one");
   EXPECT_EQ(one.size(), 2u);
   EXPECT_EQ(one, contents(work_ / "two"));
+}
+
+// --- The real reader: Blender's glTF importer opens the files these tests write ----------
+
+// The glTF files of the tests above as Blender 3.4 imports them (tests/app/
+// blender_gltf_check.py): the node tree's vertices where flypath puts them with
+// y_up_to_z_up (Blender turns y-up to z-up the same way), and the materials' cut-out,
+// culling, images, normal map and texture transform. Skips without Blender
+// (FLYPATH_BLENDER names another binary).
+TEST_F(GltfRender, BlenderImportsTheGltfFilesAsFlypathReadsThem) {
+  const char* named = std::getenv("FLYPATH_BLENDER");
+  const std::string blender = named ? named : "blender";
+  if (std::system(("command -v " + shellQuote(blender) + " >/dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << "Blender is not installed (apt-get install blender, or set FLYPATH_BLENDER); "
+                    "the glTF files were not opened in Blender";
+  const std::string nodes = R"([
+    {"name": "base", "translation": [1, 2, 3], "rotation": [0, 0, 0.70710678118654752, 0.70710678118654752],
+     "scale": [2, 2, 2], "children": [1]},
+    {"name": "arm", "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.5, 0, 0, 1], "mesh": 0},
+    {"name": "twin", "translation": [0, 0, -4], "mesh": 0}])";
+  writeGltfFile(root_ / "rig.gltf", R"([{"name": "paint", "doubleSided": true}])", "[]", nodes,
+                "[0, 2]");
+  writePng(root_ / "leaf.png", 64, 4, [](int x, int) -> std::vector<unsigned char> {
+    return {200, 100, 50, (unsigned char)(x < 32 ? 0 : 255)};
+  });
+  writePng(root_ / "bumps.png", 64, 3, [](int, int) -> std::vector<unsigned char> {
+    return {150, 128, 240};
+  });
+  writeGltfFile(root_ / "leaf.gltf", R"([{"name": "leaf", "alphaMode": "MASK", "alphaCutoff": 0.3,
+      "normalTexture": {"index": 1},
+      "pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions":
+          {"KHR_texture_transform": {"offset": [0.5, 0]}}}}}])",
+                R"([{"uri": "leaf.png"}, {"uri": "bumps.png"}])", R"([{"mesh": 0}])", "[0]",
+                R"("extensionsUsed": ["KHR_texture_transform"],)");
+  const std::string command =
+      shellQuote(blender) + " -b --factory-startup --python " +
+      shellQuote(std::string(FLYPATH_SOURCE_DIR) + "/tests/app/blender_gltf_check.py") + " -- " +
+      shellQuote((root_ / "rig.gltf").string()) + " " + shellQuote((root_ / "leaf.gltf").string()) +
+      " > " + shellQuote((root_ / "io" / "blender.txt").string()) + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << readFile(root_ / "io" / "blender.txt");
+  std::vector<nlohmann::json> reports;
+  for (const std::string& line : lines(readFile(root_ / "io" / "blender.txt")))
+    if (line.rfind("FLYPATH_GLTF ", 0) == 0)
+      reports.push_back(nlohmann::json::parse(line.substr(13)));
+  ASSERT_EQ(reports.size(), 2u) << readFile(root_ / "io" / "blender.txt");
+
+  // The node tree: Blender's world-space vertices are flypath's (y_up_to_z_up: true).
+  std::map<std::string, nlohmann::json> objects;
+  for (const nlohmann::json& object : reports[0]["objects"]) objects[object["name"]] = object;
+  ASSERT_EQ(objects.size(), 2u) << reports[0].dump();
+  const auto hasVertex = [](const nlohmann::json& object, double x, double y, double z) {
+    for (const nlohmann::json& v : object["vertices"])
+      if (std::abs(v[0].get<double>() - x) < 1e-5 && std::abs(v[1].get<double>() - y) < 1e-5 &&
+          std::abs(v[2].get<double>() - z) < 1e-5)
+        return true;
+    return false;
+  };
+  ASSERT_TRUE(objects.count("arm") && objects.count("twin")) << reports[0].dump();
+  EXPECT_TRUE(hasVertex(objects["arm"], -1, -3, 5)) << objects["arm"].dump();
+  EXPECT_TRUE(hasVertex(objects["arm"], 3, -3, 1)) << objects["arm"].dump();
+  EXPECT_TRUE(hasVertex(objects["twin"], 1, 4, 1)) << objects["twin"].dump();
+  EXPECT_EQ(reports[0]["materials"][0]["backface_culling"], false);  // doubleSided true
+
+  // The material: a cut-out at 0.3, culled back faces, both images, a normal map node and
+  // the texture transform's mapping node.
+  ASSERT_EQ(reports[1]["materials"].size(), 1u) << reports[1].dump();
+  const nlohmann::json& leaf = reports[1]["materials"][0];
+  EXPECT_EQ(leaf["blend_method"], "CLIP");
+  EXPECT_NEAR(leaf["alpha_threshold"].get<double>(), 0.3, 1e-6);
+  EXPECT_EQ(leaf["backface_culling"], true);
+  EXPECT_EQ(leaf["images"].size(), 2u) << leaf.dump();
+  EXPECT_EQ(leaf["image_sizes"], nlohmann::json::parse("[[64, 64]]")) << leaf.dump();
+  EXPECT_EQ(leaf["normal_map"], true);
+  EXPECT_EQ(leaf["mapping"], true);
 }
 
 // --- Bad input: located errors, exit 2, nothing written ----------------------------------

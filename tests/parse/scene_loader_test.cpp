@@ -150,7 +150,7 @@ TEST(SceneLoaderErrors, UnknownObjectTypeAndMaterial) {
   EXPECT_EQ(errorOf("objects:\n  - {type: spere, center: [0,0,0], radius: 1}\n"),
             "s.yaml:2:12: error: objects[0].type 'spere' is not known; it must be 'nurbs_patch', "
             "'nurbs_model', 'nurbs_sphere', 'nurbs_torus', 'revolution', 'terrain', 'mesh', "
-            "'sphere' or 'plane' (did you mean 'sphere'?)");
+            "'gltf', 'sphere' or 'plane' (did you mean 'sphere'?)");
   EXPECT_EQ(errorOf("materials: {clay: {}}\nobjects:\n  - {type: sphere, center: [0,0,0], "
                     "radius: 1, material: cly}\n"),
             "s.yaml:3:58: error: objects[0].material 'cly' is not defined under 'materials'; "
@@ -255,7 +255,7 @@ TEST(SceneLoaderErrors, ReportsEveryProblemOfTheFile) {
             "s.yaml:1:15: error: render.spp -1 is out of range; it must be from 1 to 65536\n"
             "s.yaml:1:27: error: render.height 0 is out of range; it must be from 1 to 16384\n"
             "s.yaml:2:10: error: objects must be a list of objects (nurbs_patch, nurbs_model, "
-            "nurbs_sphere, nurbs_torus, revolution, terrain, mesh, sphere, plane)");
+            "nurbs_sphere, nurbs_torus, revolution, terrain, mesh, gltf, sphere, plane)");
 }
 
 TEST(SceneLoaderErrors, MissingMeshFile) {

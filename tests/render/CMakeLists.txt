@@ -12,8 +12,9 @@ if(FLYPATH_BUILD_TESTS)
       render_scene_test.cpp
       sampler_test.cpp
       sampling_warps_test.cpp
+      surface_textures_test.cpp
       triangle_hit_test.cpp
-    LIBS flypath_render)
+    LIBS flypath_render flypath_image)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
   # Embree and TBB directly too: the benchmark times the probe's raw frame kernel beside the
