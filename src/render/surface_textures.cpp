@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "render/triangle_hit.h"
+
 namespace flypath::render {
 
 namespace {
@@ -137,7 +139,17 @@ void filterSurfaceHits(const RTCFilterFunctionNArguments* args) {
     if (filter->alphaMask) {
       float alpha = filter->opacity;
       if (filter->alphaTexture >= 0 && filter->uvs && filter->textures) {
-        const float u = RTCHitN_u(args->hit, n, i), v = RTCHitN_v(args->hit, n, i);
+        // The barycentrics recomputed from the triangle (render/triangle_hit.h), as the
+        // shading does, so the cut-out does not depend on which Embree kernel ran.
+        TriangleHit hit;
+        hit.u = RTCHitN_u(args->hit, n, i);
+        hit.v = RTCHitN_v(args->hit, n, i);
+        const glm::vec3 origin(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i),
+                               RTCRayN_org_z(args->ray, n, i));
+        const glm::vec3 direction(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i),
+                                  RTCRayN_dir_z(args->ray, n, i));
+        intersectTriangle(filter->positions, filter->indices, primID, origin, direction, hit);
+        const float u = hit.u, v = hit.v;
         const glm::vec2 uv = (1.0f - u - v) * uvAt(filter->uvs, tri[0]) +
                              u * uvAt(filter->uvs, tri[1]) + v * uvAt(filter->uvs, tri[2]);
         float s, t, rgb[3], texel = 1.0f;
