@@ -20,6 +20,9 @@ curve:
   times: [0, 1.8, 3.4, 4.6, 5.4, 6.6, 8.0, 9.5]
 camera:
   up: [0, 0, 1]
+  # A thin lens 10 cm across; with no focus given it focuses on the look-at target, so focus
+  # pulls from the vase to the ring to the ball as the target moves.
+  aperture: 0.05
   fov: [{time: 0, value: 55}, {time: 3.0, value: 32, ease: in_out},
         {time: 4.0, value: 32}, {time: 5.0, value: 60, ease: in_out},
         {time: 9.5, value: 45}]

@@ -1,20 +1,21 @@
-# The demo flythrough scene for paths/flythrough.yaml: NURBS patches (a terrain, a torus the
-# camera flies through, an exact sphere), a mesh (meshes/vase.obj, written by
-# `flypath tessellate`), and primitives (an exact sphere lamp, a sea plane), under a sun and a
-# point light.
+# The demo flythrough scene for paths/waypoints.yaml: NURBS patches (a grassy terrain, a gold
+# torus the camera flies through, a checkered exact sphere), a mesh (meshes/vase.obj, written
+# by `flypath tessellate`, glazed in stripes), and primitives (an exact sphere lamp, a sea
+# plane), under flypath's own sky (an equirectangular EXR) and a sun. The sky
+# and the textures are written by flypath itself: tools/demo_assets.sh.
 description: Demo flythrough scene
-render: {width: 640, height: 360, spp: 16, max_bounces: 3, background: [0.55, 0.7, 0.95],
-         seed: 1, seed_mode: animated, exposure: auto}
+render: {width: 640, height: 360, spp: 16, max_bounces: 3, seed: 1, seed_mode: animated,
+         exposure: auto, shutter: 0.5}
+environment: {file: sky.exr}
 materials:
-  grass: {color: [0.32, 0.5, 0.22], roughness: 0.9}
+  grass: {color: {texture: textures/grass.png}, roughness: 0.9}
   sea: {color: [0.05, 0.15, 0.25], roughness: 0.15}
   gold: {color: [0.95, 0.75, 0.35], metallic: 1, roughness: 0.25}
-  clay: {color: [0.8, 0.45, 0.3], roughness: 0.5}
-  glaze: {color: [0.2, 0.35, 0.7], roughness: 0.3}
+  clay: {color: {texture: textures/checker.png}, roughness: 0.5}
+  glaze: {color: {texture: textures/stripes.png}, roughness: 0.3}
   lamp: {color: [0, 0, 0], emission: [12, 10, 7]}
 lights:
   - {type: sun, direction: [-1, -0.4, -1.2], color: [1, 0.96, 0.9], intensity: 3, angle: 0.5}
-  - {type: point, position: [-2, -2, 6], color: [1, 0.9, 0.8], intensity: 40}
 objects:
   - type: terrain
     name: hills

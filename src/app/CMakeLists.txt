@@ -1,5 +1,6 @@
 # The command-line program. Commands are a library so tests can drive them in-process.
 add_library(flypath_app
+  asset_commands.cpp
   auto_exposure.cpp
   command_support.cpp
   diagnostics_output.cpp

@@ -14,5 +14,7 @@ void registerRenderCommand(CLI::App& app);
 void registerPlotCommand(CLI::App& app);
 void registerPreviewCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
+// `flypath sky` and `flypath texture` (asset_commands.cpp).
+void registerAssetCommands(CLI::App& app);
 
 }  // namespace flypath::app

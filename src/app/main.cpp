@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   flypath::app::registerPlotCommand(app);
   flypath::app::registerPreviewCommand(app);
   flypath::app::registerExportCommand(app);
+  flypath::app::registerAssetCommands(app);
   // A first word that is neither an option nor a command is a mistyped command.
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

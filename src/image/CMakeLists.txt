@@ -11,6 +11,7 @@ find_package(Threads REQUIRED)
 add_library(flypath_image
   async_image_writer.cpp
   exposure_meter.cpp
+  procedural_images.cpp
   image_format.cpp
   image_reader.cpp
   radiance_image.cpp
