@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds flypath, and runs the main job: renders a short flythrough
-# of the bundled scene along the bundled timed waypoint path (every third frame at 640x360,
-# about half a minute on 2 cores), after validating the path and writing its per-frame cameras; then
+# of the bundled scene (flypath's own sky and textures) along the bundled timed waypoint path,
+# with depth of field and motion blur (every fourth frame at 512x288, about a minute and a half
+# on 2 cores), after validating the path and writing its per-frame cameras; then
 # writes the path's plot and a contact sheet beside the frames, and an MP4 where ffmpeg is
 # installed.
 set -euo pipefail
@@ -16,12 +17,12 @@ scene="$root/scenes/demo.yaml"
 "$flypath" check "$path"
 "$flypath" sample "$path" -o "$out/flythrough.csv"
 if command -v ffmpeg >/dev/null 2>&1; then
-  # The video and its frames in one render: every third frame plays at 8 fps, in real time.
+  # The video and its frames in one render: every fourth frame plays at 6 fps, in real time.
   "$flypath" render "$scene" "$path" -o "$out/flythrough.mp4" --keep-frames "$out/frames" \
-    --frames 0-228x3 --fps 8 --spp 8 --overwrite
+    --frames 0-228x4 --fps 6 --size 512x288 --spp 8 --overwrite
 else
-  "$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-228x3 --spp 8 \
-    --overwrite
+  "$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-228x4 \
+    --size 512x288 --spp 8 --overwrite
 fi
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-plot.png"
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-view.html"
@@ -30,7 +31,7 @@ fi
 "$flypath" export "$path" --scene "$scene" -o "$out/flythrough-cams.gltf"
 echo
 echo "demo: written to $out:"
-echo "  frames/frame_0000.png ... frame_0228.png  every third frame of the flythrough (paths/waypoints.yaml)"
+echo "  frames/frame_0000.png ... frame_0228.png  every fourth frame of the flythrough (paths/waypoints.yaml)"
 echo "  flythrough.csv  per-frame cameras (frame,time,t,s,x,y,z,gx,gy,gz,ux,uy,uz,speed,fov)"
 echo "  flythrough-plot.png   the path: views, speed, gaze, frustums, scene, speed and curvature charts"
 echo "  flythrough-sheet.png  contact sheet: 12 evenly spaced frames, fast preview renders"
@@ -38,7 +39,7 @@ echo "  flythrough-view.html  the path in 3D in a browser (open it; #frame=40&vi
 echo "  flythrough-cams.py    the cameras for Blender (blender -b --python flythrough-cams.py)"
 echo "  flythrough-cams.gltf  the cameras as an animated glTF camera"
 if command -v ffmpeg >/dev/null 2>&1; then
-  echo "  flythrough.mp4  the frames as a video, H.264 (8 fps: every third frame of 24 fps)"
+  echo "  flythrough.mp4  the frames as a video, H.264 (6 fps: every fourth frame of 24 fps)"
 else
   echo "  (no flythrough.mp4: ffmpeg is not installed; apt-get install ffmpeg to get one)"
 fi
