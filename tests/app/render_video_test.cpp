@@ -4,7 +4,8 @@
 // --resume, --shard or --plan N, the render is refused before any work; SIGINT / SIGTERM (to
 // flypath alone, to its process group as Ctrl-C does, or to ffmpeg too as a scheduler does)
 // abandon the video, leaving nothing under its name and no ffmpeg running; after SIGKILL the
-// next run removes what the killed one left.
+// next run removes what the killed one left; --aovs needs --keep-frames and writes the AOV
+// files beside the kept frames.
 
 #include <chrono>
 #include <fcntl.h>
@@ -175,6 +176,33 @@ TEST_F(RenderVideo, KeptFramesAreThePngFramesOfARender) {
     ASSERT_TRUE(fs::exists(work_ / "kept" / name)) << name;
     EXPECT_EQ(readFile(work_ / "kept" / name), readFile(root_ / "png" / name)) << name;
   }
+}
+
+TEST_F(RenderVideo, AovsGoBesideTheKeptFramesAsThePngRenderWritesThem) {
+  if (!onPath("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed (apt-get install ffmpeg)";
+  // A video has no channels for AOVs: without --keep-frames the request is refused up front.
+  RunResult r = run(renderArgs((work_ / "fly.mp4").string(), {"--aovs", "depth,normal"}));
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_EQ(r.err,
+            "--aovs: error: a video has no room for AOVs; add --keep-frames DIR, which writes "
+            "them beside the kept frames, or render EXR frames\n");
+  EXPECT_TRUE(workFiles().empty());
+  // With --keep-frames the AOV files are those a PNG render with --aovs writes.
+  r = run(renderArgs((work_ / "fly.mp4").string(),
+                     {"--aovs", "depth,normal", "--keep-frames", (work_ / "kept").string(),
+                      "--frames", "0-2"}));
+  ASSERT_EQ(r.status, 0) << describe(r);
+  ASSERT_EQ(run(renderArgs((root_ / "png/frame_####.png").string(),
+                           {"--aovs", "depth,normal", "--frames", "0-2"}))
+                .status,
+            0);
+  for (int f = 0; f < 3; ++f)
+    for (const std::string suffix : {".png", ".depth.exr", ".normal.exr"}) {
+      const std::string name = "frame_000" + std::to_string(f) + suffix;
+      ASSERT_TRUE(fs::exists(work_ / "kept" / name)) << name;
+      EXPECT_EQ(readFile(work_ / "kept" / name), readFile(root_ / "png" / name)) << name;
+    }
+  EXPECT_TRUE(fs::exists(work_ / "fly.mp4"));
 }
 
 TEST_F(RenderVideo, WithoutFfmpegTheRenderIsRefusedBeforeAnyWork) {
