@@ -10,11 +10,18 @@ add_library(flypath_plot
   colormap.cpp
   contact_sheet.cpp
   nice_ticks.cpp
+  draw_primitives.cpp
+  path_layers.cpp
   path_plot.cpp
+  plot_data.cpp
   plot_layout.cpp
+  plot_legend.cpp
+  plot_panels.cpp
   plot_samples.cpp
   projection.cpp
-  scene_raster.cpp)
+  scene_layer.cpp
+  scene_raster.cpp
+  strip_chart.cpp)
 target_include_directories(flypath_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_plot
   PUBLIC flypath_path flypath_geometry flypath_core flypath_glm
