@@ -63,7 +63,7 @@ struct RenderCommandOptions {
   bool preview = false;
   bool quiet = false;
   bool noAlpha = false;
-  std::string exrCompression = "zip";
+  std::string exrCompression = "piz";   // image::ImageWriteOptions' default
   std::optional<std::string> exposure;  // --exposure: auto or stops
   std::optional<int> crf;               // videos
   std::string keepFrames;               // videos: also write the frames to this folder
@@ -627,8 +627,10 @@ void registerRenderCommand(CLI::App& app) {
                    "tiles done, elapsed, ETA); 0: only the line per frame")
       ->default_val(10.0)
       ->check(CLI::Range(0.0, 86400.0));
-  command->add_option("--exr-compression", options->exrCompression,
-                      "EXR compression: zip (default), piz, dwaa:45, none, ...");
+  command->add_option(
+      "--exr-compression", options->exrCompression,
+      "EXR compression: piz (default, lossless and fast), zip (lossless, smaller for "
+      "noise-free frames), zips, none, dwaa:45 (lossy), ...");
   command
       ->add_option("--crf", options->crf,
                    "Videos: constant quality, lower is better (H.264 0-51, default 18; VP9 "

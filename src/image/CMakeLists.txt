@@ -12,6 +12,7 @@ add_library(flypath_image
   async_image_writer.cpp
   exposure_meter.cpp
   procedural_images.cpp
+  half_pixels.cpp
   image_format.cpp
   image_reader.cpp
   radiance_image.cpp

@@ -4,11 +4,13 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <unistd.h>
 #include <vector>
@@ -18,6 +20,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "image/half_pixels.h"
 #include "image/image_format.h"
 
 namespace flypath::image {
@@ -52,13 +55,13 @@ void checkFolder(const std::string& path) {
 // (some file systems, NFS among them, report a full disk only then; and a crash after the
 // rename must not leave an empty frame under its final name), closed, and renamed over
 // `path`. On any failure the temporary file is removed and IoError names `path` and errno.
-void writeFileAtomically(const std::string& path, const std::vector<unsigned char>& bytes) {
+void writeFileAtomically(const std::string& path, const unsigned char* bytes, size_t size) {
   const std::string temporaryPath = temporaryPathFor(path);
   const int fd = ::open(temporaryPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throwWriteError(path, std::strerror(errno));
   int failure = 0;
-  for (size_t done = 0; done < bytes.size() && failure == 0;) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+  for (size_t done = 0; done < size && failure == 0;) {
+    const ssize_t n = ::write(fd, bytes + done, size - done);
     if (n > 0)
       done += static_cast<size_t>(n);
     else if (n < 0 && errno != EINTR)
@@ -77,6 +80,50 @@ void writeFileAtomically(const std::string& path, const std::vector<unsigned cha
     throw;
   }
 }
+
+// The encoder's output in memory: OpenImageIO's IOVecOutput zero-fills its std::vector as it
+// grows and copies it byte by byte (a tenth of a piz-compressed frame's encoding); this one
+// copies each write once into a buffer that doubles, uninitialized, from a first guess.
+class MemoryOutput final : public OIIO::Filesystem::IOProxy {
+ public:
+  explicit MemoryOutput(size_t initialCapacity)
+      : IOProxy("", Write),
+        capacity_(std::max<size_t>(initialCapacity, 4096)),
+        bytes_(std::make_unique_for_overwrite<unsigned char[]>(capacity_)) {}
+  const char* proxytype() const override { return "flypath-memory"; }
+  size_t write(const void* buf, size_t size) override {
+    const size_t written = pwrite(buf, size, m_pos);
+    m_pos += static_cast<int64_t>(written);
+    return written;
+  }
+  size_t pwrite(const void* buf, size_t size, int64_t offset) override {
+    if (offset < 0) return 0;
+    std::lock_guard<std::mutex> lock(mutex_);
+    const size_t end = static_cast<size_t>(offset) + size;
+    if (end > capacity_) {
+      size_t capacity = capacity_;
+      while (capacity < end) capacity *= 2;
+      auto grown = std::make_unique_for_overwrite<unsigned char[]>(capacity);
+      std::memcpy(grown.get(), bytes_.get(), size_);
+      bytes_ = std::move(grown);
+      capacity_ = capacity;
+    }
+    // A seek past the end (OpenEXR does not, but IOProxy allows it) leaves zeros between.
+    if (static_cast<size_t>(offset) > size_)
+      std::memset(bytes_.get() + size_, 0, static_cast<size_t>(offset) - size_);
+    std::memcpy(bytes_.get() + offset, buf, size);
+    size_ = std::max(size_, end);
+    return size;
+  }
+  size_t size() const override { return size_; }
+  const unsigned char* data() const { return bytes_.get(); }
+
+ private:
+  size_t capacity_;
+  size_t size_ = 0;
+  std::unique_ptr<unsigned char[]> bytes_;
+  std::mutex mutex_;
+};
 
 void setCameraMatrix(OIIO::ImageSpec& spec, const char* name, const glm::dmat4& m) {
   // glm's column-major storage is the row-major storage of Imath's row-vector matrix.
@@ -208,17 +255,23 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
     throw Error(loc, "only EXR files hold extra channels (AOVs); write them to an .exr file");
   checkFolder(path);
 
-  // The pixels as the file wants them: the film itself for EXR (OpenImageIO converts float to
-  // half), display values for the others.
+  // The pixels as the file wants them: for EXR the film itself (float) or its halves,
+  // converted here (half_pixels.h: F16C, the bits OpenImageIO's conversion gave, at a tenth of
+  // its cost), display values for the others.
   const bool alpha = options.alpha && format != ImageFormat::Jpeg;
   const int colourChannels = colour ? (alpha ? 4 : 3) : 0;
   const int extraChannels = static_cast<int>(film.extraNames.size());
   const int channels = colourChannels + extraChannels;
   OIIO::TypeDesc fileType = OIIO::TypeDesc::UINT8;
   DisplayImage display;
+  std::vector<std::uint16_t> halves;  // RGBA, 4 per pixel like the film
   if (format == ImageFormat::Exr) {
     fileType =
         options.exrPixelType == ExrPixelType::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+    if (fileType == OIIO::TypeDesc::HALF && colour && extraChannels == 0) {
+      halves.resize(film.pixels.size());
+      floatsToHalves(film.pixels.data(), halves.data(), film.pixels.size());
+    }
   } else {
     display = toneMapImage(film, options.toneMap, alpha);
   }
@@ -276,10 +329,13 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
   // Encode into memory, then write the bytes ourselves. OpenImageIO 2.4 does not check every
   // write: its PNG writer reports success for a file cut short by a full disk, and libjpeg's
   // default error handler exit()s the process on a failed write. In memory nothing can fail
-  // half way, and the file I/O below checks every call.
-  std::vector<unsigned char> encoded;
+  // half way, and the file I/O below checks every call. The buffer starts with room for the
+  // file uncompressed (and its header), so that it is not copied as it grows; only the pages
+  // written are ever touched.
+  MemoryOutput memory(pixelCount * static_cast<size_t>(channels) *
+                          (format == ImageFormat::Exr ? fileType.size() : 1) +
+                      (64u << 10));
   {
-    OIIO::Filesystem::IOVecOutput memory(encoded);
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(imageFormatName(format));
     if (!out)
       throw IoError(loc, "cannot encode the image: OpenImageIO has no " +
@@ -291,6 +347,9 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
     if (encodedWhole)
       encodedWhole =
           extraChannels > 0 ? out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data())
+          : !halves.empty()
+              ? out->write_image(OIIO::TypeDesc::HALF, halves.data(),
+                                 FloatImage::kChannels * sizeof(std::uint16_t))  // RGB of RGBA
           : format == ImageFormat::Exr
               ? out->write_image(OIIO::TypeDesc::FLOAT, film.pixels.data(),
                                  FloatImage::kChannels * sizeof(float))  // RGB of RGBA if no alpha
@@ -299,7 +358,7 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
     const std::string message = out->geterror();
     if (!encodedWhole) throw IoError(loc, "cannot encode the image: " + oiioMessage(message));
   }
-  writeFileAtomically(path, encoded);
+  writeFileAtomically(path, memory.data(), memory.size());
 }
 
 }  // namespace flypath::image

@@ -24,9 +24,12 @@ struct ImageWriteOptions {
   ExrPixelType exrPixelType = ExrPixelType::Half;
   // .exr only: none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa or dwab, optionally with a
   // level: zip:1 ... zip:9 (zip, zips), dwaa:45 (dwaa, dwab; higher is smaller and lossier).
-  // zip (lossless, level 4) is what every reader handles and the smallest lossless choice for
-  // clean frames; piz is faster and smaller for noisy ones (image_benchmark).
-  std::string exrCompression = "zip";
+  // piz (lossless: a Haar wavelet and Huffman coding, in OpenEXR since 1.0) encodes a
+  // 1280x720 frame in about 40% (noisy) to 60% (clean) of zip's CPU time (zip's cost is
+  // zlib's deflate, which Debian's OpenEXR 3.1 uses), and its files are 8% smaller than zip's
+  // for noisy frames, up to 2.6x larger for noise-free ones (image_benchmark); zip (level 4)
+  // is the smallest lossless choice for clean frames.
+  std::string exrCompression = "piz";
   // .png only: the zlib level, 0 (store) ... 9 (smallest), lossless at every level. 3 writes a
   // 1280x720 frame about twice as fast as libpng's default 6, for a file 3% (noisy frames) to
   // 35% (clean frames) larger (image_benchmark).

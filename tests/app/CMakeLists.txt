@@ -7,6 +7,7 @@ if(FLYPATH_BUILD_TESTS)
       auto_exposure_test.cpp quick_start_test.cpp render_budget_test.cpp
       export_command_test.cpp export_blender_test.cpp render_video_test.cpp render_lens_test.cpp
       asset_commands_test.cpp
+      render_exr_frames_test.cpp
     LIBS nlohmann_json::nlohmann_json PkgConfig::OpenImageIO flypath_app flypath_geometry flypath_plot
       flypath_glm)
   target_compile_definitions(app_test PRIVATE FLYPATH_BINARY="$<TARGET_FILE:flypath>")

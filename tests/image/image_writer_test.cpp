@@ -113,7 +113,7 @@ TEST(WriteImage, ExrHalfRoundTripsWithinHalfPrecision) {
   ASSERT_EQ(back.spec.nchannels, 4);
   EXPECT_EQ(back.spec.channelnames, (std::vector<std::string>{"R", "G", "B", "A"}));
   EXPECT_EQ(back.spec.format, OIIO::TypeDesc::HALF);
-  EXPECT_EQ(back.spec.get_string_attribute("compression"), "zip");
+  EXPECT_EQ(back.spec.get_string_attribute("compression"), "piz");  // the default
   ASSERT_EQ(back.floats.size(), film.pixels.size());
   for (size_t i = 0; i < film.pixels.size(); ++i) {
     // Exactly the float rounded to the nearest half, so within half's 2^-11 relative step.
