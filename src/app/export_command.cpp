@@ -10,6 +10,8 @@
 
 #include "app/command_support.h"
 #include "app/commands.h"
+#include "app/diagnostics_output.h"
+#include "app/sample_table.h"
 #include "app/signals.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -117,6 +119,15 @@ void runExport(const ExportCommandOptions& options) {
   cameras.framePattern = options.framesPattern;
   cameras.sourceName = std::filesystem::path(options.pathFile).filename().string();
   const exporting::ExportedFiles files = format.write(cameras);
+  if (!options.quiet && !format.lensWarning.empty() && exporting::lensOpens(cameras)) {
+    // Users must not lose the lens silently where the format has no place for it.
+    std::vector<int> open;
+    for (const path::CameraFrame& frame : cameras.frames)
+      if (frame.apertureRadius > 0.0) open.push_back(frame.frame);
+    printWarning(cameraPath.source.file, "the lens opens (camera.aperture > 0) at frame(s) " +
+                                             frameList(open) + "; " +
+                                             std::string(format.lensWarning));
+  }
 
   // The output folder (for colmap the folder itself) is created and must take files; bad
   // input above creates none.
@@ -141,11 +152,17 @@ void registerExportCommand(CLI::App& app) {
     formats += "\n  " + std::string(format.name) + std::string(12 - format.name.size(), ' ') +
                std::string(format.typicalFile) + std::string(18 - format.typicalFile.size(), ' ') +
                std::string(format.summary);
+  std::string lenses = "\nThe lens (camera.aperture, camera.focus):";
+  for (const exporting::ExportFormat& format : exporting::exportFormats())
+    lenses += "\n  " + std::string(format.name) + std::string(12 - format.name.size(), ' ') +
+              std::string(format.lens);
   CLI::App* command = app.add_subcommand(
       "export",
       "Export the per-frame cameras of a path (frame numbers as in 'flypath sample') for another\n"
       "program, each format in its own axis conventions (see the README's table):" +
-          formats);
+          formats + lenses +
+          "\nOnly blender has a lens; where a path opens it (camera.aperture > 0) the other "
+          "formats\nwarn on stderr that their readers will see a pinhole.");
   command->add_option("path", options->pathFile, "Camera path file (paths/*.yaml)")->required();
   command
       ->add_option("-o,--output", options->output,

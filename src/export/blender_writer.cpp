@@ -58,6 +58,9 @@ def main():
     obj.parent = None
     obj.animation_data_clear()
     cam.animation_data_clear()
+    # A pinhole unless the lens opens (below); a focus object would override focus_distance.
+    cam.dof.use_dof = False
+    cam.dof.focus_object = None
     scene.camera = obj
 
     # One keyframe per frame: location, rotation (quaternions kept in one hemisphere) and lens.
@@ -94,10 +97,29 @@ def main():
     for (path, index), samples in zip(channels, values):
         keyframes(obj_action, path, index, samples)
     keyframes(cam_action, "lens", 0, lenses)
+
+    # Depth of field: flypath's thin lens of radius APERTURES (scene units) focused at FOCUS
+    # along the gaze. Cycles takes the lens radius, in scene units, as
+    # (lens * 1e-3) / (2 * aperture_fstop) with lens in mm (intern/cycles/blender/camera.cpp),
+    # and puts the plane in focus at focus_distance along the view axis, as flypath does; so
+    # aperture_fstop = lens * 1e-3 / (2 * radius) with that frame's lens. A closed lens
+    # (radius 0) is use_dof off, its f-stop held from the frame before.
+    lens_open = any(a > 0 for a in APERTURES)
+    if lens_open:
+        fstops = []
+        for lens, aperture in zip(lenses, APERTURES):
+            held = fstops[-1] if fstops else None
+            fstops.append(lens * 1e-3 / (2.0 * aperture) if aperture > 0 else held)
+        first = next(f for f in fstops if f is not None)
+        fstops = [first if f is None else f for f in fstops]
+        keyframes(cam_action, "dof.use_dof", 0, [1.0 if a > 0 else 0.0 for a in APERTURES])
+        keyframes(cam_action, "dof.focus_distance", 0, [max(d, 0.0) for d in FOCUS])
+        keyframes(cam_action, "dof.aperture_fstop", 0, fstops)
     scene.frame_set(FRAMES[0])
 
-    print("flypath: camera %r with %d keyframes, frames %d-%d, %dx%d at %g fps"
-          % (NAME, count, FRAMES[0], FRAMES[-1], WIDTH, HEIGHT, FPS_INT / FPS_BASE))
+    print("flypath: camera %r with %d keyframes%s, frames %d-%d, %dx%d at %g fps"
+          % (NAME, count, " (with depth of field)" if lens_open else "", FRAMES[0], FRAMES[-1],
+             WIDTH, HEIGHT, FPS_INT / FPS_BASE))
     if blend:
         bpy.ops.wm.save_as_mainfile(filepath=blend)
         print("flypath: saved %s" % blend)
@@ -115,7 +137,9 @@ ExportedFiles writeBlenderScript(const CameraExport& cameras) {
       "# Run: blender -b --python cams.py [-- --blend out.blend]   (Blender >= 3.4), or\n"
       "#      blender scene.blend --python cams.py   to add the camera to a scene.\n"
       "# World coordinates as in the path (Blender is z-up); MATRICES are camera-to-world,\n"
-      "# row-major (Blender cameras look down -Z with +Y up); FOVS vertical, in degrees.\n";
+      "# row-major (Blender cameras look down -Z with +Y up); FOVS vertical, in degrees;\n"
+      "# APERTURES the thin lens's radius in scene units (0: a pinhole) and FOCUS the distance\n"
+      "# of the plane in focus along the gaze, as `flypath sample` gives them.\n";
   // Blender keeps an integer fps and a divisor: 23.976 is 24 / 1.001.
   const int fpsInt = std::max(1, static_cast<int>(std::lround(cameras.fps)));
   text += fmt::format("NAME = \"flypath_camera\"\nWIDTH = {}\nHEIGHT = {}\n", cameras.width,
@@ -128,6 +152,12 @@ ExportedFiles writeBlenderScript(const CameraExport& cameras) {
   text += "]\nFOVS = [";
   for (size_t i = 0; i < cameras.frames.size(); ++i)
     text += fmt::format("{}{}", i ? ", " : "", cameras.frames[i].fovYDegrees);
+  text += "]\nAPERTURES = [";
+  for (size_t i = 0; i < cameras.frames.size(); ++i)
+    text += fmt::format("{}{}", i ? ", " : "", cameras.frames[i].apertureRadius);
+  text += "]\nFOCUS = [";
+  for (size_t i = 0; i < cameras.frames.size(); ++i)
+    text += fmt::format("{}{}", i ? ", " : "", cameras.frames[i].focusDistance);
   text += "]\nMATRICES = [\n";
   for (const path::CameraFrame& frame : cameras.frames) {
     const glm::dmat4 m = path::worldFromCamera(frame);

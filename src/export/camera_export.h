@@ -33,4 +33,12 @@ struct ExportedFile {
 };
 using ExportedFiles = std::vector<ExportedFile>;
 
+// Whether the thin lens (camera.aperture, camera.focus) opens at any of the exported frames:
+// then every format writes it where it has a place, and says where it has none.
+inline bool lensOpens(const CameraExport& cameras) {
+  for (const path::CameraFrame& frame : cameras.frames)
+    if (frame.apertureRadius > 0.0) return true;
+  return false;
+}
+
 }  // namespace flypath::exporting

@@ -17,6 +17,10 @@ struct ExportFormat {
   bool folder = false;           // written as a folder of files (colmap)
   std::string_view summary;      // one line for --help
   ExportedFiles (*write)(const CameraExport& cameras) = nullptr;
+  // Where the thin lens (camera.aperture, camera.focus) goes, for --help; and, for a format
+  // whose reader has no lens, what the export warns when the lens opens (empty: none).
+  std::string_view lens;
+  std::string_view lensWarning;
 };
 
 // Every format, in the order of the README's table.

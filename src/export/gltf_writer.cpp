@@ -46,6 +46,7 @@ ExportedFiles writeGltf(const CameraExport& cameras) {
   // The poses in glTF's world: translation and rotation of the camera node.
   std::vector<float> times, translations, rotations, fovs;
   json extrasFrames = json::array(), extrasFovs = json::array();
+  json extrasApertures = json::array(), extrasFocus = json::array();
   bool fovAnimated = false;
   for (const path::CameraFrame& frame : cameras.frames) {
     const glm::dmat4 worldFromCamera = path::worldFromCamera(frame);
@@ -57,6 +58,8 @@ ExportedFiles writeGltf(const CameraExport& cameras) {
     fovs.push_back(static_cast<float>(radians(frame.fovYDegrees)));
     extrasFrames.push_back(frame.frame);
     extrasFovs.push_back(frame.fovYDegrees);
+    extrasApertures.push_back(frame.apertureRadius);
+    extrasFocus.push_back(frame.focusDistance);
     fovAnimated = fovAnimated || frame.fovYDegrees != cameras.frames.front().fovYDegrees;
   }
 
@@ -123,15 +126,21 @@ ExportedFiles writeGltf(const CameraExport& cameras) {
   gltf["asset"] = {{"version", "2.0"}, {"generator", "flypath"}};
   gltf["scene"] = 0;
   gltf["scenes"] = {{{"name", "flypath"}, {"nodes", {0}}}};
+  json extras = {{"flypath_frames", extrasFrames},
+                 {"flypath_fov_y_degrees", extrasFovs},
+                 {"flypath_fps", cameras.fps}};
+  if (lensOpens(cameras)) {
+    // Core glTF 2.0 cameras have no lens: flypath's, per frame, aligned with the frames and
+    // the animation's times (in the path's units: the y-up turn keeps lengths).
+    extras["flypath_aperture"] = extrasApertures;
+    extras["flypath_focus"] = extrasFocus;
+  }
   gltf["nodes"] = {
       {{"name", "flypath_camera"},
        {"camera", 0},
        {"translation", {firstPosition.x, firstPosition.y, firstPosition.z}},
        {"rotation", {firstRotation.x, firstRotation.y, firstRotation.z, firstRotation.w}},
-       {"extras",
-        {{"flypath_frames", extrasFrames},
-         {"flypath_fov_y_degrees", extrasFovs},
-         {"flypath_fps", cameras.fps}}}}};
+       {"extras", extras}}};
   gltf["cameras"] = {{{"name", "flypath_camera"},
                       {"type", "perspective"},
                       {"perspective",

@@ -26,6 +26,16 @@ ExportedFiles writeNerfstudioCameraPath(const CameraExport& cameras) {
   file["flypath_frames"] = json::array();
   for (const path::CameraFrame& frame : cameras.frames)
     file["flypath_frames"].push_back(frame.frame);
+  if (lensOpens(cameras)) {
+    // nerfstudio's cameras have no lens: flypath's, aligned with camera_path, for the record
+    // (ns-render ignores them).
+    file["flypath_aperture"] = json::array();
+    file["flypath_focus"] = json::array();
+    for (const path::CameraFrame& frame : cameras.frames) {
+      file["flypath_aperture"].push_back(frame.apertureRadius);
+      file["flypath_focus"].push_back(frame.focusDistance);
+    }
+  }
   return {ExportedFile{"", file.dump(2) + "\n"}};
 }
 

@@ -30,6 +30,7 @@ ExportedFiles writeTransformsJson(const CameraExport& cameras) {
   file["p1"] = 0;
   file["p2"] = 0;
   file["camera_model"] = "OPENCV";
+  const bool lens = lensOpens(cameras);
   json frames = json::array();
   for (const path::CameraFrame& frame : cameras.frames) {
     const glm::dmat4 m = path::worldFromCamera(frame);
@@ -43,6 +44,12 @@ ExportedFiles writeTransformsJson(const CameraExport& cameras) {
       entry["fl_y"] = focalLengthPixels(frame.fovYDegrees, cameras.height);
     }
     entry["flypath_frame"] = frame.frame;
+    if (lens) {
+      // No lens in the format: flypath's, for the record (instant-ngp and nerfstudio ignore
+      // these keys).
+      entry["flypath_aperture"] = frame.apertureRadius;
+      entry["flypath_focus"] = frame.focusDistance;
+    }
     frames.push_back(entry);
   }
   file["frames"] = frames;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
+#include "export_lens_paths.h"
 
 namespace {
 
@@ -36,10 +37,15 @@ for f in frames:
         vfov = 2 * math.degrees(math.atan(max(abs(v.y) for v in corners) / -corners[0].z))
         print("PROBE", f, subframe, " ".join(repr(m[r][c]) for r in range(4) for c in range(4)),
               repr(vfov))
+        dof = obj.data.dof
+        print("PROBE-DOF", f, subframe, int(dof.use_dof), repr(dof.focus_distance),
+              repr(dof.aperture_fstop), repr(obj.data.lens))
 interp = set()
 if obj.animation_data and obj.animation_data.action:
     for curve in obj.animation_data.action.fcurves:
         interp |= {p.interpolation for p in curve.keyframe_points}
+# A glTF node's extras become the object's custom properties in Blender's importer.
+print("PROBE-EXTRAS", len(obj["flypath_aperture"]) if "flypath_aperture" in obj else -1)
 print("PROBE-SCENE", scene.render.resolution_x, scene.render.resolution_y, scene.render.fps,
       repr(scene.render.fps_base), scene.frame_start, scene.frame_end, scene.camera.name,
       ",".join(sorted(interp)))
@@ -70,8 +76,18 @@ struct ProbeFrame {
   double fov;
 };
 
+// The camera's depth of field at a frame, as Blender evaluates it.
+struct ProbeDof {
+  int frame;
+  double subframe;
+  bool useDof;
+  double focusDistance, fstop, lens;  // lens in mm
+};
+
 struct Probe {
   std::vector<ProbeFrame> frames;
+  std::vector<ProbeDof> dof;
+  int extrasApertures = -1;        // length of the imported glTF's flypath_aperture (-1: none)
   std::vector<std::string> scene;  // PROBE-SCENE fields
   int cameras = 0;
 };
@@ -88,6 +104,14 @@ Probe parseProbe(const std::string& out) {
       for (double& v : f.m) words >> v;
       words >> f.fov;
       probe.frames.push_back(f);
+    } else if (tag == "PROBE-DOF") {
+      ProbeDof d;
+      int useDof;
+      words >> d.frame >> d.subframe >> useDof >> d.focusDistance >> d.fstop >> d.lens;
+      d.useDof = useDof != 0;
+      probe.dof.push_back(d);
+    } else if (tag == "PROBE-EXTRAS") {
+      words >> probe.extrasApertures;
     } else if (tag == "PROBE-SCENE") {
       for (std::string w; words >> w;) probe.scene.push_back(w);
     } else if (tag == "PROBE-CAMERAS") {
@@ -188,20 +212,70 @@ TEST_F(BlenderReader, TheScriptMakesTheSampledCameraAndUpdatesItByName) {
   EXPECT_EQ(updated.scene.at(5), "192");
 }
 
+// Also with the lens in the node's extras: the importer still reads the camera, and keeps the
+// extras as the object's custom properties (glTF has no lens: its camera is a pinhole). The
+// lens path keeps its fov constant: Blender 3.4's importer does not read the fov's
+// KHR_animation_pointer channel (an animated fov stays at the first frame's).
 TEST_F(BlenderReader, TheImportedGltfIsTheSampledCamera) {
-  const std::string path = examplePath("flythrough.yaml");
-  ASSERT_EQ(
-      run({"export", path, "-o", (work_ / "cams.gltf").string(), "--size", "640x360", "-q"}).status,
-      0);
+  writeFile(root_ / "lens.yaml", kLookAtLensPath);
   writeFile(root_ / "import.py", kImportGltf);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {examplePath("flythrough.yaml"), " 0 1 37 100 144"},
+      {(root_ / "lens.yaml").string(), " 0 1 12 24"}};
+  for (const auto& [path, frames] : cases) {
+    SCOPED_TRACE(path);
+    ASSERT_EQ(run({"export", path, "-o", (work_ / "cams.gltf").string(), "--size", "640x360", "-q"})
+                  .status,
+              0);
+    const RunResult r = blender("--python " + shellQuote((root_ / "import.py").string()) +
+                                " --python " + shellQuote((root_ / "probe.py").string()) + " -- " +
+                                shellQuote((work_ / "cams.gltf").string()) + " 24 FRAMES" + frames);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const Probe probe = parseProbe(r.out);
+    ASSERT_FALSE(probe.frames.empty()) << r.out;
+    const nlohmann::json sampled = sample(path);
+    // Two probes (whole and half frame) per frame listed.
+    expectProbeIsSample(probe, sampled, 2 * size_t(std::count(frames.begin(), frames.end(), ' ')));
+    const bool lens = path.find("lens.yaml") != std::string::npos;
+    EXPECT_EQ(probe.extrasApertures, lens ? int(sampled.at("frames").size()) : -1) << r.out;
+    for (const ProbeDof& d : probe.dof) EXPECT_FALSE(d.useDof) << "frame " << d.frame;
+  }
+}
+
+// The lens of the .py: per frame, Blender's dof.use_dof is on where the aperture is open,
+// focus_distance is `sample`'s focus, and the lens radius Cycles takes,
+// (lens * 1e-3) / (2 * aperture_fstop) in scene units with lens in mm
+// (intern/cycles/blender/camera.cpp, blender_camera_from_object), is `sample`'s aperture: to
+// float rounding (Blender keeps floats). Half frames too: the keys are CONSTANT.
+TEST_F(BlenderReader, TheScriptKeysTheLensThatCyclesRendersWith) {
+  writeFile(root_ / "lens.yaml", kLensPath);
+  const std::string path = (root_ / "lens.yaml").string();
+  ASSERT_EQ(
+      run({"export", path, "-o", (work_ / "cams.py").string(), "--size", "640x360", "-q"}).status,
+      0);
   const RunResult r =
-      blender("--python " + shellQuote((root_ / "import.py").string()) + " --python " +
-              shellQuote((root_ / "probe.py").string()) + " -- " +
-              shellQuote((work_ / "cams.gltf").string()) + " 24 FRAMES 0 1 37 100 144");
+      blender("--python " + shellQuote((work_ / "cams.py").string()) + " --python " +
+              shellQuote((root_ / "probe.py").string()) + " -- FRAMES 0 1 8 24 36 48");
   ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("with 49 keyframes (with depth of field)"), std::string::npos) << r.out;
   const Probe probe = parseProbe(r.out);
-  ASSERT_FALSE(probe.frames.empty()) << r.out;
-  expectProbeIsSample(probe, sample(path), 10);
+  ASSERT_EQ(probe.dof.size(), 12u) << r.out;
+  const nlohmann::json sampled = sample(path);
+  expectProbeIsSample(probe, sampled, 12);
+  int open = 0;
+  for (const ProbeDof& d : probe.dof) {
+    const nlohmann::json& s = sampled.at("frames").at(size_t(d.frame));
+    SCOPED_TRACE("frame " + std::to_string(d.frame) + " + " + std::to_string(d.subframe));
+    const double aperture = s.at("aperture"), focus = s.at("focus");
+    EXPECT_EQ(d.useDof, aperture > 0.0);
+    EXPECT_NEAR(d.focusDistance, focus, 1e-6 * std::max(1.0, focus));
+    if (aperture > 0.0) {
+      ++open;
+      const double radius = d.lens * 1e-3 / (2.0 * d.fstop);
+      EXPECT_NEAR(radius, aperture, 1e-6 * aperture) << "fstop " << d.fstop << ", lens " << d.lens;
+    }
+  }
+  EXPECT_EQ(open, 10);  // frame 0 closed, the rest open
 }
 
 // Blender's bundled Nuke .chan importer (io_anim_nuke_chan) reads the rotations in the order

@@ -1,13 +1,19 @@
 // End-to-end tests of `flypath export`: every format, read back by the independent readers of
 // tests/export/exported_cameras.h, gives the cameras of `flypath sample` (to 1e-9; glTF's
 // float32 samplers to float rounding, its rest pose to 1e-9), for a z-up velocity path, a
-// look-at orbit and a y-up path with roll; the transforms' file paths are the files `flypath
-// render` writes; bad input is refused with the house errors and nothing written.
+// look-at orbit, a y-up path with roll, and two paths with a thin lens (keyed aperture with a
+// focus pull; a look-at focus); the lens is in every format that has a place for it, exactly
+// as `sample` gives it, and the others warn that it is not there; the transforms' file paths
+// are the files `flypath render` writes; bad input is refused with the house errors and
+// nothing written.
+
+#include <algorithm>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
 #include "export/exported_cameras.h"
+#include "export_lens_paths.h"
 
 namespace {
 
@@ -26,6 +32,7 @@ struct SampleCamera {
   int frame;
   glm::dvec3 position, gaze, up;
   double fov;
+  double aperture, focus;  // 0, 0 where `sample` reports no lens
 };
 
 class ExportCommand : public FlypathCli {
@@ -33,6 +40,8 @@ class ExportCommand : public FlypathCli {
   void SetUp() override {
     FlypathCli::SetUp();
     writeFile(root_ / "yup.yaml", kYUpPath);
+    writeFile(root_ / "lens.yaml", kLensPath);
+    writeFile(root_ / "lookat_lens.yaml", kLookAtLensPath);
   }
 
   std::vector<SampleCamera> sample(const std::string& path) const {
@@ -47,7 +56,9 @@ class ExportCommand : public FlypathCli {
                          {f.at("x"), f.at("y"), f.at("z")},
                          {f.at("gx"), f.at("gy"), f.at("gz")},
                          {f.at("ux"), f.at("uy"), f.at("uz")},
-                         fov});
+                         fov,
+                         f.value("aperture", 0.0),
+                         f.value("focus", 0.0)});
     }
     return cameras;
   }
@@ -63,11 +74,13 @@ class ExportCommand : public FlypathCli {
   }
 
   // Every read camera is the sampled one: position, gaze (-z), up (y), right = gaze x up,
-  // orthonormal and right-handed, fov.
+  // orthonormal and right-handed, fov; and the lens, where the file holds one, exactly.
   static void expectSampled(const std::vector<ReadCamera>& read,
                             const std::vector<SampleCamera>& sampled, double tolerance,
                             const std::string& what) {
     ASSERT_FALSE(read.empty()) << what;
+    bool lensOpens = false;
+    for (const SampleCamera& s : sampled) lensOpens = lensOpens || s.aperture > 0.0;
     for (const ReadCamera& camera : read) {
       ASSERT_GE(camera.frame, 0) << what;
       ASSERT_LT(camera.frame, int(sampled.size())) << what;
@@ -88,12 +101,30 @@ class ExportCommand : public FlypathCli {
       EXPECT_NEAR(glm::length(up), 1.0, tolerance);
       EXPECT_NEAR(glm::dot(glm::cross(right, up), back), 1.0, tolerance);
       EXPECT_NEAR(camera.fovYDegrees, s.fov, 1e-9);
+      if (camera.aperture) {
+        EXPECT_EQ(*camera.aperture, s.aperture);
+        if (lensOpens) {
+          EXPECT_EQ(*camera.focus, s.focus);
+        }
+      }
     }
+  }
+
+  // The formats that have a place for the lens carry it at every frame of a path that opens it.
+  static void expectLens(const std::vector<ReadCamera>& read, bool expected,
+                         const std::string& what) {
+    for (const ReadCamera& camera : read)
+      EXPECT_EQ(camera.aperture.has_value() && camera.focus.has_value(), expected)
+          << what << ", frame " << camera.frame;
   }
 
   std::vector<std::string> paths() const {
     return {examplePath("flythrough.yaml"), examplePath("orbit.yaml"),
-            (root_ / "yup.yaml").string()};
+            (root_ / "yup.yaml").string(), lensPath(), (root_ / "lookat_lens.yaml").string()};
+  }
+  std::string lensPath() const { return (root_ / "lens.yaml").string(); }
+  static bool opensLens(const std::string& path) {
+    return path.find("lens.yaml") != std::string::npos;
   }
 };
 
@@ -103,10 +134,12 @@ int frameOfName(const std::string& name) {
 
 TEST_F(ExportCommand, BlenderScriptGivesTheSampledCameras) {
   for (const std::string& path : paths()) {
-    const std::vector<ReadCamera> read = readBlenderScript(exportText(path, "cams.py"));
+    const std::string script = exportText(path, "cams.py");
+    const std::vector<ReadCamera> read = readBlenderScript(script);
     const std::vector<SampleCamera> sampled = sample(path);
     EXPECT_EQ(read.size(), sampled.size());
     expectSampled(read, sampled, 1e-9, "blender " + path);
+    expectLens(read, true, "blender " + path);  // APERTURES, FOCUS always (0 for a pinhole)
   }
 }
 
@@ -116,13 +149,16 @@ TEST_F(ExportCommand, NukeChanGivesTheSampledCameras) {
     const std::vector<SampleCamera> sampled = sample(path);
     EXPECT_EQ(read.size(), sampled.size());
     expectSampled(read, sampled, 1e-9, "chan " + path);
+    expectLens(read, false, "chan " + path);
   }
 }
 
 TEST_F(ExportCommand, NerfstudioCameraPathGivesTheSampledCameras) {
   for (const std::string& path : paths()) {
     const std::string text = exportText(path, "camera_path.json", {"--size", "320x240"});
-    expectSampled(readNerfstudioCameraPath(text), sample(path), 1e-9, "nerfstudio " + path);
+    const std::vector<ReadCamera> read = readNerfstudioCameraPath(text);
+    expectSampled(read, sample(path), 1e-9, "nerfstudio " + path);
+    expectLens(read, opensLens(path), "nerfstudio " + path);
     const nlohmann::json file = nlohmann::json::parse(text);
     EXPECT_EQ(file.at("render_width"), 320);
     EXPECT_EQ(file.at("render_height"), 240);
@@ -141,6 +177,7 @@ TEST_F(ExportCommand, ColmapModelGivesTheSampledCameras) {
     EXPECT_EQ(names.front(), "frames/frame_0000.png");
     EXPECT_EQ(names.back(), "frames/frame_0020.png");
     expectSampled(read, sample(path), 1e-9, "colmap " + path);
+    expectLens(read, false, "colmap " + path);
     EXPECT_TRUE(fs::exists(work_ / "sparse/points3D.txt"));
     fs::remove_all(work_ / "sparse");
   }
@@ -149,7 +186,8 @@ TEST_F(ExportCommand, ColmapModelGivesTheSampledCameras) {
 TEST_F(ExportCommand, GltfGivesTheSampledCamerasToFloatPrecisionAndItsRestPoseExactly) {
   const std::vector<std::pair<std::string, bool>> cases = {{examplePath("flythrough.yaml"), true},
                                                            {examplePath("orbit.yaml"), true},
-                                                           {(root_ / "yup.yaml").string(), false}};
+                                                           {(root_ / "yup.yaml").string(), false},
+                                                           {lensPath(), true}};
   for (const auto& [path, zUp] : cases) {
     const std::vector<SampleCamera> sampled = sample(path);
     const std::string text = exportText(path, "cams.gltf");
@@ -158,6 +196,7 @@ TEST_F(ExportCommand, GltfGivesTheSampledCamerasToFloatPrecisionAndItsRestPoseEx
     const std::vector<ReadCamera> read = readGltf(text, fps, zUp);
     EXPECT_EQ(read.size(), sampled.size());
     expectSampled(read, sampled, 2e-6, "gltf " + path);
+    expectLens(read, opensLens(path), "gltf " + path);
     // The samplers hold the nearest floats of the exact values.
     for (const ReadCamera& camera : read) {
       const glm::dvec3 p = sampled[size_t(camera.frame)].position;
@@ -211,6 +250,69 @@ objects:
 TEST_F(ExportCommand, FormatFollowsTheNameOrIsAsked) {
   exportText(examplePath("orbit.yaml"), "anything.txt", {"--format", "chan"});
   EXPECT_EQ(readNukeChan(readFile(work_ / "anything.txt")).size(), 193u);
+}
+
+TEST_F(ExportCommand, TransformsCarryTheLensOfEachFrame) {
+  const std::string text = exportText(lensPath(), "transforms.json", {"--frames", "0-48x4"});
+  const std::vector<ReadCamera> read = readTransformsJson(text);
+  ASSERT_EQ(read.size(), 13u);
+  expectSampled(read, sample(lensPath()), 1e-9, "transforms lens");
+  expectLens(read, true, "transforms lens");
+  EXPECT_EQ(*read.front().aperture, 0.0);  // frame 0: still closed
+  EXPECT_GT(*read[2].aperture, 0.0);
+}
+
+// Where a format has no place for the lens, the export says so on stderr, naming the frames
+// where it opens; blender carries it and says nothing; a pinhole path warns nowhere; -q is
+// silent.
+TEST_F(ExportCommand, FormatsWithoutALensWarnThatItIsNotThere) {
+  const std::string prefix =
+      lensPath() + ": warning: the lens opens (camera.aperture > 0) at frame(s) 1-48; ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"cams.py", ""},
+      {"cams.gltf",
+       "glTF 2.0 cameras have no lens: the aperture and focus go in the camera node's extras "
+       "(flypath_aperture, flypath_focus), which glTF readers such as Blender's importer "
+       "ignore; their camera is a pinhole"},
+      {"cams.chan",
+       "Nuke .chan has no column for the lens: the aperture and focus are not exported; the "
+       "camera is a pinhole"},
+      {"camera_path.json",
+       "nerfstudio's camera path has no lens: the aperture and focus go in flypath_aperture "
+       "and flypath_focus, which ns-render ignores; it renders every frame sharp"},
+      {"transforms.json",
+       "transforms.json has no lens: the aperture and focus go in each frame's flypath_aperture "
+       "and flypath_focus, which instant-ngp and nerfstudio ignore; they take the frames for "
+       "pinhole images, though the rendered frames have depth of field"},
+      {"sparse/",
+       "COLMAP's camera models have no lens: the aperture and focus are not exported; the "
+       "cameras are pinholes, though the rendered frames have depth of field"},
+  };
+  fs::create_directories(work_);
+  for (const auto& [file, warning] : cases) {
+    SCOPED_TRACE(file);
+    const RunResult r = run({"export", lensPath(), "-o", (work_ / file).string()});
+    ASSERT_EQ(r.status, 0) << describe(r);
+    const std::vector<std::string> err = lines(r.err);
+    ASSERT_FALSE(err.empty());
+    if (warning.empty()) {
+      EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+    } else {
+      EXPECT_EQ(err.front(), prefix + warning);
+      EXPECT_EQ(std::count(err.begin(), err.end(), prefix + warning), 1) << r.err;
+    }
+    EXPECT_NE(err.back().find("wrote 49 cameras (frames 0-48, 1280x720, 24 fps)"),
+              std::string::npos)
+        << r.err;
+    // A path without a lens: no warning; -q: nothing at all.
+    const RunResult pinhole =
+        run({"export", examplePath("orbit.yaml"), "-o", (work_ / file).string()});
+    ASSERT_EQ(pinhole.status, 0) << describe(pinhole);
+    EXPECT_EQ(pinhole.err.find("warning"), std::string::npos) << pinhole.err;
+    const RunResult quiet = run({"export", lensPath(), "-o", (work_ / file).string(), "-q"});
+    ASSERT_EQ(quiet.status, 0) << describe(quiet);
+    EXPECT_EQ(quiet.err, "");
+  }
 }
 
 TEST_F(ExportCommand, BadInputIsRefusedAndNothingIsWritten) {

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,8 @@
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/base64.h"
+
 namespace flypath::testing {
 
 struct ReadCamera {
@@ -28,6 +31,8 @@ struct ReadCamera {
   double fovYDegrees = 0.0;
   // glTF stores floats: the values as read, before widening (else empty).
   std::vector<float> gltfTranslation, gltfRotation;
+  // The thin lens, where the file holds it: radius in scene units and focus distance.
+  std::optional<double> aperture, focus;
 };
 
 inline double toRadians(double d) {
@@ -75,46 +80,28 @@ inline std::string pythonAssignment(const std::string& script, const std::string
   return script.substr(start, end - start);
 }
 
-// Blender script: FRAMES, FOVS and MATRICES (camera-to-world, row-major; Blender cameras look
-// down -Z with +Y up, as flypath's).
+// Blender script: FRAMES, FOVS, APERTURES, FOCUS and MATRICES (camera-to-world, row-major;
+// Blender cameras look down -Z with +Y up, as flypath's).
 inline std::vector<ReadCamera> readBlenderScript(const std::string& script) {
   const std::vector<double> frames = numbersIn(pythonAssignment(script, "FRAMES"));
   const std::vector<double> fovs = numbersIn(pythonAssignment(script, "FOVS"));
+  const std::vector<double> apertures = numbersIn(pythonAssignment(script, "APERTURES"));
+  const std::vector<double> focus = numbersIn(pythonAssignment(script, "FOCUS"));
   const std::vector<double> matrices = numbersIn(pythonAssignment(script, "MATRICES"));
-  if (fovs.size() != frames.size() || matrices.size() != 16 * frames.size())
-    throw std::runtime_error("inconsistent FRAMES, FOVS, MATRICES");
+  if (fovs.size() != frames.size() || apertures.size() != frames.size() ||
+      focus.size() != frames.size() || matrices.size() != 16 * frames.size())
+    throw std::runtime_error("inconsistent FRAMES, FOVS, APERTURES, FOCUS, MATRICES");
   std::vector<ReadCamera> cameras;
-  for (size_t i = 0; i < frames.size(); ++i)
-    cameras.push_back({int(frames[i]), fromRowMajor(matrices, 16 * i), fovs[i], {}, {}});
-  return cameras;
-}
-
-inline std::vector<std::uint8_t> decodeBase64(const std::string& text) {
-  std::vector<std::uint8_t> bytes;
-  std::uint32_t bits = 0;
-  int count = 0;
-  for (char c : text) {
-    int v;
-    if (c >= 'A' && c <= 'Z')
-      v = c - 'A';
-    else if (c >= 'a' && c <= 'z')
-      v = c - 'a' + 26;
-    else if (c >= '0' && c <= '9')
-      v = c - '0' + 52;
-    else if (c == '+')
-      v = 62;
-    else if (c == '/')
-      v = 63;
-    else
-      continue;  // '=' padding
-    bits = (bits << 6) | std::uint32_t(v);
-    count += 6;
-    if (count >= 8) {
-      count -= 8;
-      bytes.push_back(std::uint8_t((bits >> count) & 0xff));
-    }
+  for (size_t i = 0; i < frames.size(); ++i) {
+    ReadCamera camera;
+    camera.frame = int(frames[i]);
+    camera.worldFromCamera = fromRowMajor(matrices, 16 * i);
+    camera.fovYDegrees = fovs[i];
+    camera.aperture = apertures[i];
+    camera.focus = focus[i];
+    cameras.push_back(camera);
   }
-  return bytes;
+  return cameras;
 }
 
 // The floats of accessor `index` of a glTF with an embedded buffer.
@@ -122,7 +109,7 @@ inline std::vector<float> gltfFloats(const nlohmann::json& gltf, size_t index) {
   const nlohmann::json& accessor = gltf.at("accessors").at(index);
   const nlohmann::json& view = gltf.at("bufferViews").at(accessor.at("bufferView").get<size_t>());
   const std::string uri = gltf.at("buffers").at(0).at("uri");
-  const std::vector<std::uint8_t> buffer = decodeBase64(uri.substr(uri.find(',') + 1));
+  const std::vector<std::uint8_t> buffer = base64Decode(uri.substr(uri.find(',') + 1));
   if (accessor.at("componentType") != 5126) throw std::runtime_error("not FLOAT");
   const std::map<std::string, size_t> sizes = {{"SCALAR", 1}, {"VEC3", 3}, {"VEC4", 4}};
   const size_t n = accessor.at("count").get<size_t>() * sizes.at(accessor.at("type"));
@@ -153,6 +140,9 @@ inline std::vector<ReadCamera> readGltf(const std::string& text, double fps, boo
   }
   const nlohmann::json& extras = gltf.at("nodes").at(0).at("extras");
   const std::vector<double> fovs = extras.at("flypath_fov_y_degrees");
+  // The lens, when it opens: arrays aligned with the frames (and the animation's times).
+  const std::vector<double> apertures = extras.value("flypath_aperture", std::vector<double>());
+  const std::vector<double> focus = extras.value("flypath_focus", std::vector<double>());
   const double yfov = gltf.at("cameras").at(0).at("perspective").at("yfov");
   std::vector<ReadCamera> cameras;
   const glm::dmat3 worldFromGltf =
@@ -171,6 +161,8 @@ inline std::vector<ReadCamera> readGltf(const std::string& text, double fps, boo
     m[3] = glm::dvec4(worldFromGltf * t, 1.0);
     camera.worldFromCamera = m;
     camera.fovYDegrees = i < fovs.size() ? fovs[i] : toDegrees(yfov);
+    if (!apertures.empty()) camera.aperture = apertures.at(i);
+    if (!focus.empty()) camera.focus = focus.at(i);
     cameras.push_back(camera);
   }
   return cameras;
@@ -191,25 +183,33 @@ inline std::vector<ReadCamera> readNukeChan(const std::string& text) {
                         glm::dvec3(std::sin(b), 0, std::cos(b)));
     const glm::dmat3 rz(glm::dvec3(std::cos(c), std::sin(c), 0),
                         glm::dvec3(-std::sin(c), std::cos(c), 0), glm::dvec3(0, 0, 1));
-    glm::dmat4 m(ry * rx * rz);
-    m[3] = glm::dvec4(v[1], v[2], v[3], 1.0);
-    cameras.push_back({int(v[0]), m, v[7], {}, {}});
+    ReadCamera camera;
+    camera.frame = int(v[0]);
+    camera.worldFromCamera = glm::dmat4(ry * rx * rz);
+    camera.worldFromCamera[3] = glm::dvec4(v[1], v[2], v[3], 1.0);
+    camera.fovYDegrees = v[7];
+    cameras.push_back(camera);
   }
   return cameras;
 }
 
 // nerfstudio camera path: camera_to_world row-major (OpenGL camera axes), fov vertical in
-// degrees. Frame numbers from flypath's own key (nerfstudio numbers the list from 0).
+// degrees. Frame numbers, and the lens when it opens, from flypath's own keys (arrays aligned
+// with camera_path; nerfstudio numbers the list from 0 and has no lens).
 inline std::vector<ReadCamera> readNerfstudioCameraPath(const std::string& text) {
   const nlohmann::json file = nlohmann::json::parse(text);
   std::vector<ReadCamera> cameras;
   const nlohmann::json& path = file.at("camera_path");
-  for (size_t i = 0; i < path.size(); ++i)
-    cameras.push_back({file.at("flypath_frames").at(i).get<int>(),
-                       fromRowMajor(path[i].at("camera_to_world").get<std::vector<double>>()),
-                       path[i].at("fov").get<double>(),
-                       {},
-                       {}});
+  for (size_t i = 0; i < path.size(); ++i) {
+    ReadCamera camera;
+    camera.frame = file.at("flypath_frames").at(i).get<int>();
+    camera.worldFromCamera = fromRowMajor(path[i].at("camera_to_world").get<std::vector<double>>());
+    camera.fovYDegrees = path[i].at("fov").get<double>();
+    if (file.contains("flypath_aperture"))
+      camera.aperture = file.at("flypath_aperture").at(i).get<double>();
+    if (file.contains("flypath_focus")) camera.focus = file.at("flypath_focus").at(i).get<double>();
+    cameras.push_back(camera);
+  }
   return cameras;
 }
 
@@ -225,11 +225,15 @@ inline std::vector<ReadCamera> readTransformsJson(const std::string& text,
     for (const nlohmann::json& row : frame.at("transform_matrix"))
       for (double v : row) rows.push_back(v);
     const double fly = frame.value("fl_y", file.at("fl_y").get<double>());
-    cameras.push_back({frame.at("flypath_frame").get<int>(),
-                       fromRowMajor(rows),
-                       toDegrees(2.0 * std::atan(0.5 * h / fly)),
-                       {},
-                       {}});
+    ReadCamera camera;
+    camera.frame = frame.at("flypath_frame").get<int>();
+    camera.worldFromCamera = fromRowMajor(rows);
+    camera.fovYDegrees = toDegrees(2.0 * std::atan(0.5 * h / fly));
+    // The lens, when it opens, in flypath's own keys (the format has none).
+    if (frame.contains("flypath_aperture"))
+      camera.aperture = frame.at("flypath_aperture").get<double>();
+    if (frame.contains("flypath_focus")) camera.focus = frame.at("flypath_focus").get<double>();
+    cameras.push_back(camera);
     if (filePaths) filePaths->push_back(frame.at("file_path"));
   }
   return cameras;
@@ -287,7 +291,11 @@ inline std::vector<ReadCamera> readColmapModel(const std::string& camerasText,
     m[1] = glm::dvec4(-worldFromCv[1], 0.0);
     m[2] = glm::dvec4(-worldFromCv[2], 0.0);
     m[3] = glm::dvec4(centre, 1.0);
-    cameras.push_back({frameOfName(name), m, fovs.at(cameraId), {}, {}});
+    ReadCamera camera;
+    camera.frame = frameOfName(name);
+    camera.worldFromCamera = m;
+    camera.fovYDegrees = fovs.at(cameraId);
+    cameras.push_back(camera);
     if (names) names->push_back(name);
     pointsLine = true;
   }

@@ -4,58 +4,41 @@
 
 #include "export/format_writers.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "export/camera_conventions.h"
 #include "export/export_format.h"
 #include "export/exported_cameras.h"
+#include "export/test_cameras.h"
 
 namespace {
 
 using namespace flypath;
+using flypath::testing::cameraLookingAlong;
 using flypath::testing::ReadCamera;
 
-path::CameraFrame cameraLookingAlong(int frame, glm::dvec3 position, glm::dvec3 gaze, glm::dvec3 up,
-                                     double fov) {
-  path::CameraFrame c;
-  c.frame = frame;
-  c.timeSeconds = frame / 24.0;
-  c.position = position;
-  c.gaze = glm::normalize(gaze);
-  c.right = glm::normalize(glm::cross(c.gaze, up));
-  c.up = glm::cross(c.right, c.gaze);
-  c.fovYDegrees = fov;
-  return c;
+// Frames 0-3 the hard cases (along +x; along +y, Nuke's gimbal pole; straight down; a hair
+// off +y), frames 4-39 random; `animated`: the fov and the lens keyed.
+exporting::CameraExport testCameras(bool animated) {
+  const glm::dvec3 z(0, 0, 1);
+  return flypath::testing::randomCameras(
+      {.fixed = {cameraLookingAlong(0, {1, 2, 3}, {1, 0, 0}, z, 50),
+                 cameraLookingAlong(1, {-4, 5.5, 0.25}, {0, 1, 0}, z, 50),
+                 cameraLookingAlong(2, {0, 0, 10}, {0, 0, -1}, {0, 1, 0}, 50),
+                 cameraLookingAlong(3, {0, 0, 10}, {1e-9, 1, 0}, z, 50)},
+       .endFrame = 40,
+       .seed = 12,
+       .extent = 100.0,
+       .animated = animated});
 }
 
-exporting::CameraExport testCameras(bool animatedFov) {
-  exporting::CameraExport cameras;
-  cameras.fps = 24.0;
-  cameras.width = 640;
-  cameras.height = 360;
-  cameras.sourceName = "test.yaml";
-  const glm::dvec3 z(0, 0, 1);
-  cameras.frames.push_back(cameraLookingAlong(0, {1, 2, 3}, {1, 0, 0}, z, 50));
-  cameras.frames.push_back(cameraLookingAlong(1, {-4, 5.5, 0.25}, {0, 1, 0}, z, 50));
-  cameras.frames.push_back(cameraLookingAlong(2, {0, 0, 10}, {0, 0, -1}, {0, 1, 0}, 50));
-  cameras.frames.push_back(cameraLookingAlong(3, {0, 0, 10}, {1e-9, 1, 0}, z, 50));
-  std::mt19937_64 random(12);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int f = 4; f < 40; ++f) {
-    const glm::dvec3 gaze(u(random), u(random), u(random));
-    const glm::dvec3 up(u(random), u(random), u(random));
-    cameras.frames.push_back(
-        cameraLookingAlong(f, 100.0 * glm::dvec3(u(random), u(random), u(random)), gaze, up,
-                           animatedFov ? 30 + 20 * (u(random) + 1) : 50));
-  }
-  return cameras;
-}
+// How a format holds the lens: exactly (doubles in the text), or not at all.
+enum class Lens { Exact, None };
 
 void expectSameCameras(const std::vector<ReadCamera>& read, const exporting::CameraExport& sent,
-                       double tolerance, const std::string& format) {
+                       double tolerance, const std::string& format, Lens lens) {
+  const bool lensOpens = exporting::lensOpens(sent);
   ASSERT_EQ(read.size(), sent.frames.size()) << format;
   for (size_t i = 0; i < read.size(); ++i) {
     const path::CameraFrame& c = sent.frames[i];
@@ -76,6 +59,14 @@ void expectSameCameras(const std::vector<ReadCamera>& read, const exporting::Cam
     EXPECT_NEAR(glm::dot(y, z), 0.0, tolerance);
     EXPECT_NEAR(glm::length(x), 1.0, tolerance);
     EXPECT_NEAR(glm::dot(glm::cross(x, y), z), 1.0, tolerance);
+    // The lens, where the format has a place for it, exactly as sent (closed frames too).
+    if (lens == Lens::Exact && lensOpens) {
+      ASSERT_TRUE(read[i].aperture && read[i].focus);
+      EXPECT_EQ(*read[i].aperture, c.apertureRadius);
+      EXPECT_EQ(*read[i].focus, c.focusDistance);
+    } else if (lens == Lens::None || !lensOpens) {
+      EXPECT_FALSE(read[i].aperture.has_value() && *read[i].aperture > 0.0);
+    }
   }
 }
 
@@ -97,19 +88,20 @@ TEST_P(FormatWriters, BlenderScriptHoldsTheExactMatrices) {
   const exporting::CameraExport cameras = testCameras(GetParam());
   expectSameCameras(
       flypath::testing::readBlenderScript(only(exporting::writeBlenderScript(cameras))), cameras,
-      1e-15, "blender");
+      1e-15, "blender", Lens::Exact);
 }
 
 TEST_P(FormatWriters, NukeChanRecomposesToTheCameraInZxyOrder) {
   const exporting::CameraExport cameras = testCameras(GetParam());
   expectSameCameras(flypath::testing::readNukeChan(only(exporting::writeNukeChan(cameras))),
-                    cameras, 1e-9, "chan");
+                    cameras, 1e-9, "chan", Lens::None);
 }
 
 TEST_P(FormatWriters, NerfstudioCameraPathHoldsTheExactMatrices) {
   const exporting::CameraExport cameras = testCameras(GetParam());
   const std::string text = only(exporting::writeNerfstudioCameraPath(cameras));
-  expectSameCameras(flypath::testing::readNerfstudioCameraPath(text), cameras, 1e-15, "nerfstudio");
+  expectSameCameras(flypath::testing::readNerfstudioCameraPath(text), cameras, 1e-15, "nerfstudio",
+                    Lens::Exact);
   const nlohmann::json file = nlohmann::json::parse(text);
   EXPECT_EQ(file.at("camera_type"), "perspective");
   EXPECT_EQ(file.at("render_width"), 640);
@@ -125,7 +117,7 @@ TEST_P(FormatWriters, TransformsJsonIntrinsicsAndFramePaths) {
   const std::string text = only(exporting::writeTransformsJson(cameras));
   std::vector<std::string> paths;
   expectSameCameras(flypath::testing::readTransformsJson(text, &paths), cameras, 1e-13,
-                    "transforms");
+                    "transforms", Lens::Exact);
   EXPECT_EQ(paths.at(0), "out/frame_0000.png");
   EXPECT_EQ(paths.at(13), "out/frame_0013.png");
   const nlohmann::json file = nlohmann::json::parse(text);
@@ -151,7 +143,7 @@ TEST_P(FormatWriters, ColmapModelInOpenCvAxes) {
   std::vector<std::string> names;
   expectSameCameras(
       flypath::testing::readColmapModel(files[0].text, files[1].text, frameOfName, &names), cameras,
-      1e-12, "colmap");
+      1e-12, "colmap", Lens::None);
   EXPECT_EQ(names.at(5), "frames/frame_0005.png");
   // One camera for a constant fov.
   if (!GetParam()) {
@@ -167,7 +159,7 @@ TEST_P(FormatWriters, GltfStoresTheFloatsOfTheCamerasInAYUpWorld) {
   const std::string text = only(exporting::writeGltf(cameras));
   const std::vector<ReadCamera> read = flypath::testing::readGltf(text, cameras.fps);
   // glTF animation data is float32: recovered to float rounding ...
-  expectSameCameras(read, cameras, 2e-5, "gltf");
+  expectSameCameras(read, cameras, 2e-5, "gltf", Lens::Exact);
   // ... and each stored value is the nearest float of the exact one, (x, y, z) -> (x, z, -y).
   for (size_t i = 0; i < read.size(); ++i) {
     const glm::dvec3 p = cameras.frames[i].position;
@@ -187,14 +179,14 @@ TEST_P(FormatWriters, GltfStoresTheFloatsOfTheCamerasInAYUpWorld) {
   EXPECT_EQ(gltf.at("accessors").at(0).at("min").at(0).get<float>(), 0.0f);
 }
 
-INSTANTIATE_TEST_SUITE_P(ConstantAndAnimatedFov, FormatWriters, ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(ConstantAndAnimatedFovAndLens, FormatWriters, ::testing::Bool());
 
 TEST(GltfAxes, AYUpPathIsWrittenAsItIs) {
   exporting::CameraExport cameras = testCameras(false);
   cameras.worldUp = glm::dvec3(0, 1, 0);
   const std::vector<ReadCamera> read =
       flypath::testing::readGltf(only(exporting::writeGltf(cameras)), cameras.fps, false);
-  expectSameCameras(read, cameras, 2e-5, "gltf y-up");
+  expectSameCameras(read, cameras, 2e-5, "gltf y-up", Lens::Exact);
 }
 
 TEST(ExportFormats, TableAndNames) {

@@ -5,7 +5,8 @@
 // camera node's translation and rotation keys must be the cameras the file was written from,
 // at the times frame / fps, in glTF's y-up world: (x, y, z) -> (x, z, -y) for a z-up path.
 
-#include <random>
+#include <string>
+#include <vector>
 
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
@@ -14,46 +15,42 @@
 #include <gtest/gtest.h>
 
 #include "export/format_writers.h"
+#include "export/test_cameras.h"
 
 namespace {
 
 using namespace flypath;
 
-path::CameraFrame camera(int frame, glm::dvec3 position, glm::dvec3 gaze, glm::dvec3 up,
-                         double fov) {
-  path::CameraFrame c;
-  c.frame = frame;
-  c.timeSeconds = frame / 24.0;
-  c.position = position;
-  c.gaze = glm::normalize(gaze);
-  c.right = glm::normalize(glm::cross(c.gaze, up));
-  c.up = glm::cross(c.right, c.gaze);
-  c.fovYDegrees = fov;
-  return c;
-}
-
-// Frames 3, 4, ... 32 of random cameras (fixed seed), the first along +x.
-exporting::CameraExport randomCameras(bool animatedFov) {
-  exporting::CameraExport cameras;
-  cameras.fps = 24.0;
-  cameras.width = 640;
-  cameras.height = 360;
-  cameras.sourceName = "test.yaml";
-  cameras.frames.push_back(camera(3, {1, 2, 3}, {1, 0, 0}, {0, 0, 1}, 50));
-  std::mt19937_64 random(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int f = 4; f < 33; ++f) {
-    const glm::dvec3 gaze(u(random), u(random), u(random));
-    const glm::dvec3 up(u(random), u(random), u(random));
-    cameras.frames.push_back(camera(f, 50.0 * glm::dvec3(u(random), u(random), u(random)), gaze, up,
-                                    animatedFov ? 40 + 10 * u(random) : 50));
-  }
-  return cameras;
+// Frames 3, 4, ... 32 of random cameras (fixed seed), the first along +x; `animated`: the fov
+// and the lens keyed (the lens in the node's extras, which Assimp keeps as metadata).
+exporting::CameraExport randomCameras(bool animated) {
+  return flypath::testing::randomCameras(
+      {.fixed = {flypath::testing::cameraLookingAlong(3, {1, 2, 3}, {1, 0, 0}, {0, 0, 1}, 50)},
+       .endFrame = 33,
+       .seed = 7,
+       .extent = 50.0,
+       .animated = animated});
 }
 
 // glTF's y-up world from flypath's z-up one, as the writer promises: (x, y, z) -> (x, z, -y).
 glm::dvec3 gltfFromFlypath(glm::dvec3 v) {
   return {v.x, v.z, -v.y};
+}
+
+// The numbers of the array `key` of a node's metadata (glTF extras), or none.
+std::vector<double> metadataArray(const aiNode& node, const char* key) {
+  std::vector<double> values;
+  if (!node.mMetaData) return values;
+  for (unsigned k = 0; k < node.mMetaData->mNumProperties; ++k) {
+    if (std::string(node.mMetaData->mKeys[k].C_Str()) != key) continue;
+    EXPECT_EQ(node.mMetaData->mValues[k].mType, AI_AIMETADATA) << key;
+    const auto* array = static_cast<const aiMetadata*>(node.mMetaData->mValues[k].mData);
+    for (unsigned i = 0; i < array->mNumProperties; ++i) {
+      EXPECT_EQ(array->mValues[i].mType, AI_DOUBLE) << key << " " << i;
+      values.push_back(*static_cast<const double*>(array->mValues[i].mData));
+    }
+  }
+  return values;
 }
 
 class GltfInAssimp : public ::testing::TestWithParam<bool> {};
@@ -74,6 +71,17 @@ TEST_P(GltfInAssimp, ReadsTheCameraAndItsKeysAsWritten) {
   const aiNode* node = scene->mRootNode->FindNode(cam.mName);
   ASSERT_NE(node, nullptr) << cam.mName.C_Str();
   EXPECT_STREQ(node->mName.C_Str(), "flypath_camera");
+  // The lens (keyed with the animated set) in the node's extras, which Assimp keeps as the
+  // node's metadata: one double per frame, as written (to the last bits: Assimp's RapidJSON
+  // does not parse with full precision).
+  const std::vector<double> apertures = metadataArray(*node, "flypath_aperture");
+  const std::vector<double> focus = metadataArray(*node, "flypath_focus");
+  ASSERT_EQ(apertures.size(), GetParam() ? cameras.frames.size() : 0u);
+  ASSERT_EQ(focus.size(), apertures.size());
+  for (size_t i = 0; i < apertures.size(); ++i) {
+    EXPECT_DOUBLE_EQ(apertures[i], cameras.frames[i].apertureRadius) << "frame " << i;
+    EXPECT_DOUBLE_EQ(focus[i], cameras.frames[i].focusDistance) << "frame " << i;
+  }
 
   // An animated fov is a second animation (KHR_animation_pointer), which Assimp 5.2 misreads
   // as a translation; the camera's own animation comes first and is read right.
@@ -116,6 +124,6 @@ TEST_P(GltfInAssimp, ReadsTheCameraAndItsKeysAsWritten) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(ConstantAndAnimatedFov, GltfInAssimp, ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(ConstantAndAnimatedFovAndLens, GltfInAssimp, ::testing::Bool());
 
 }  // namespace
