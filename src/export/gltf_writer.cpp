@@ -1,8 +1,10 @@
 #include <cstdint>
 #include <cstring>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "export/camera_conventions.h"
 #include "export/format_writers.h"
 
@@ -62,6 +64,17 @@ ExportedFiles writeGltf(const CameraExport& cameras) {
     extrasFocus.push_back(frame.focusDistance);
     fovAnimated = fovAnimated || frame.fovYDegrees != cameras.frames.front().fovYDegrees;
   }
+
+  // glTF keeps times as 32-bit floats, which must increase strictly: past 2^23 frames two
+  // frames can round to one time.
+  for (size_t i = 1; i < times.size(); ++i)
+    if (!(times[i] > times[i - 1]))
+      throw Error(
+          SourceLoc{"--frames", 0, 0},
+          fmt::format("glTF keeps animation times as 32-bit floats, and frames {} and {} "
+                      "at {} fps round to the same time ({} s), where glTF's times must "
+                      "increase; export a range of frames that ends earlier (--frames)",
+                      cameras.frames[i - 1].frame, cameras.frames[i].frame, cameras.fps, times[i]));
 
   // One buffer: times, translations, rotations (and fovs), each its own view and accessor.
   std::vector<std::uint8_t> buffer;

@@ -368,6 +368,22 @@ for f in frames:
     print("RENDERED", f)
 )PY";
 
+// One channel of an image (-1: the last), as floats.
+std::vector<float> channel(const fs::path& file, int channel, int& width, int& height) {
+  auto in = OIIO::ImageInput::open(file.string());
+  EXPECT_TRUE(in) << file;
+  if (!in) return {};
+  const OIIO::ImageSpec& spec = in->spec();
+  width = spec.width;
+  height = spec.height;
+  std::vector<float> pixels(size_t(width) * height * spec.nchannels);
+  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+  std::vector<float> values(size_t(width) * height);
+  for (size_t i = 0; i < values.size(); ++i)
+    values[i] = pixels[i * spec.nchannels + size_t(channel < 0 ? spec.nchannels - 1 : channel)];
+  return values;
+}
+
 // The pixels whose value is above one half.
 std::vector<bool> mask(const fs::path& file, int channel, int& width, int& height) {
   auto in = OIIO::ImageInput::open(file.string());
@@ -443,6 +459,115 @@ TEST_F(BlenderReader, CyclesSilhouettesFromTheExportedCameraMatchAFlypathFrame) 
     std::printf("frame %s: %ld px inside (flypath), %ld (Cycles), %d differ (edge pixels)\n",
                 frame.c_str(), oursArea, theirsArea, differing);
   }
+}
+
+// Depth of field through the exported lens. A glowing sphere 10 units ahead (8.5 px radius),
+// the lens keyed: closed at frame 0, open (radius 0.3) focused at 5 at frame 1, focused on the
+// sphere at frame 2. Each pixel's value is the fraction of its camera rays that hit the sphere
+// (flypath: emission 1 on black, no bounces; Cycles: the alpha of a transparent film), so the
+// picture is the sphere's disc spread by the lens: its second moment about the centroid,
+// R^2 = sum v r^2 / sum v, grows by rho^2 / 2 for a blur disc of radius rho, where
+// rho = a |d - f| / d on the plane in focus = 10.2 px here. Cycles renders from the f-stop the
+// .py keyed; its spread must be flypath's, and the closed and the focused frames must stay
+// as sharp as the pinhole's.
+const char* const kDefocusScene =
+    R"(render: {width: 160, height: 120, spp: 256, max_bounces: 0, background: [0, 0, 0]}
+materials:
+  glow: {color: [0, 0, 0], emission: [1, 1, 1]}
+objects:
+  - {type: sphere, center: [0, 0, 0], radius: 0.25, material: glow, tessellation: {tolerance: 0.0002}}
+)";
+
+const char* const kDefocusPath = R"(fps: 2
+frames: 3
+curve:
+  type: bezier
+  points: [[0, -10, 0], [0, -9.999, 0]]
+camera:
+  look: {at: [0, 0, 0]}
+  fov: 20
+  aperture: [{time: 0, value: 0}, {time: 0.5, value: 0.3}]
+  focus: [{time: 0.5, value: 5}, {time: 1, value: 10}]
+)";
+
+struct Spread {
+  double total = 0, cx = 0, cy = 0, r2 = 0;  // sum, centroid (px), second moment (px^2)
+};
+
+Spread spreadOf(const std::vector<float>& v, int w, int h) {
+  Spread s;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double value = v[size_t(y) * w + x];
+      s.total += value;
+      s.cx += value * (x + 0.5);
+      s.cy += value * (y + 0.5);
+    }
+  s.cx /= s.total;
+  s.cy /= s.total;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double dx = x + 0.5 - s.cx, dy = y + 0.5 - s.cy;
+      s.r2 += v[size_t(y) * w + x] * (dx * dx + dy * dy);
+    }
+  s.r2 /= s.total;
+  return s;
+}
+
+TEST_F(BlenderReader, CyclesDefocusThroughTheExportedLensIsFlypaths) {
+  writeFile(root_ / "scene.yaml", kDefocusScene);
+  writeFile(root_ / "path.yaml", kDefocusPath);
+  std::string cycles = kCycles;
+  cycles.replace(cycles.find("samples = 16"), 12, "samples = 256");
+  writeFile(root_ / "cycles.py", cycles);
+  const std::string scene = (root_ / "scene.yaml").string(), path = (root_ / "path.yaml").string();
+  RunResult r = run({"tessellate", scene, "-o", (root_ / "scene.obj").string(), "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  r = run({"export", path, "-o", (root_ / "cams.py").string(), "--scene", scene, "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  fs::create_directories(work_ / "flypath");
+  r = run({"render", scene, path, "-o", (work_ / "flypath/frame_####.exr").string(), "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  r = blender("--python " + shellQuote((root_ / "cams.py").string()) + " --python " +
+              shellQuote((root_ / "cycles.py").string()) + " -- " +
+              shellQuote((root_ / "scene.obj").string()) + " " +
+              shellQuote((work_ / "blender_%04d.png").string()) + " 0 1 2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::vector<Spread> ours, theirs;
+  for (const std::string frame : {"0000", "0001", "0002"}) {
+    int w = 0, h = 0, bw = 0, bh = 0;
+    const std::vector<float> a = channel(work_ / ("flypath/frame_" + frame + ".exr"), 0, w, h);
+    const std::vector<float> b = channel(work_ / ("blender_" + frame + ".png"), -1, bw, bh);
+    ours.push_back(spreadOf(a, w, h));
+    theirs.push_back(spreadOf(b, bw, bh));
+    ASSERT_EQ(w, 160);
+    ASSERT_EQ(bw, w);
+    ASSERT_EQ(bh, h);
+    std::printf(
+        "frame %s: flypath sum %.1f centre (%.2f, %.2f) R^2 %.2f px^2; Cycles sum %.1f "
+        "centre (%.2f, %.2f) R^2 %.2f px^2\n",
+        frame.c_str(), ours.back().total, ours.back().cx, ours.back().cy, ours.back().r2,
+        theirs.back().total, theirs.back().cx, theirs.back().cy, theirs.back().r2);
+  }
+  // The blur disc's radius on the film: a |d - f| / d over the pixel's size at the focus.
+  const double pixel = 5.0 * 2.0 * std::tan(10.0 * std::acos(-1.0) / 180.0) / 120.0;
+  const double rho = 0.3 * 5.0 / 10.0 / pixel;
+  const double blurOurs = ours[1].r2 - ours[0].r2, blurTheirs = theirs[1].r2 - theirs[0].r2;
+  std::printf("blur: rho %.3f px, rho^2/2 %.2f px^2; flypath %.2f, Cycles %.2f px^2\n", rho,
+              rho * rho / 2, blurOurs, blurTheirs);
+  EXPECT_NEAR(blurOurs, rho * rho / 2, 0.03 * rho * rho / 2);
+  EXPECT_NEAR(blurTheirs, blurOurs, 0.03 * blurOurs);
+  for (size_t f = 0; f < 3; ++f) {
+    SCOPED_TRACE("frame " + std::to_string(f));
+    // The same light (the sphere's area) in the same place.
+    EXPECT_NEAR(theirs[f].total, ours[f].total, 0.03 * ours[f].total);
+    EXPECT_NEAR(theirs[f].cx, ours[f].cx, 0.25);
+    EXPECT_NEAR(theirs[f].cy, ours[f].cy, 0.25);
+  }
+  // Closed, and focused on the sphere: as sharp as the pinhole (the sphere's own disc).
+  EXPECT_NEAR(theirs[0].r2, ours[0].r2, 0.05 * ours[0].r2);
+  EXPECT_NEAR(ours[2].r2, ours[0].r2, 0.05 * ours[0].r2);
+  EXPECT_NEAR(theirs[2].r2, ours[0].r2, 0.05 * ours[0].r2);
 }
 
 }  // namespace

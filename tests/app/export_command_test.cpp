@@ -1,6 +1,7 @@
 // End-to-end tests of `flypath export`: every format, read back by the independent readers of
 // tests/export/exported_cameras.h, gives the cameras of `flypath sample` (to 1e-9; glTF's
-// float32 samplers to float rounding, its rest pose to 1e-9), for a z-up velocity path, a
+// float32 samplers to float rounding, its rest pose to 1e-9; the glTF valid by the schema's
+// rules, tests/export/gltf_schema_rules.h), for a z-up velocity path, a
 // look-at orbit, a y-up path with roll, and two paths with a thin lens (keyed aperture with a
 // focus pull; a look-at focus); the lens is in every format that has a place for it, exactly
 // as `sample` gives it, and the others warn that it is not there; the transforms' file paths
@@ -13,6 +14,7 @@
 
 #include "cli_test_support.h"
 #include "export/exported_cameras.h"
+#include "export/gltf_schema_rules.h"
 #include "export_lens_paths.h"
 
 namespace {
@@ -197,6 +199,10 @@ TEST_F(ExportCommand, GltfGivesTheSampledCamerasToFloatPrecisionAndItsRestPoseEx
     EXPECT_EQ(read.size(), sampled.size());
     expectSampled(read, sampled, 2e-6, "gltf " + path);
     expectLens(read, opensLens(path), "gltf " + path);
+    // Valid by the rules of the glTF 2.0 schema (tests/export/gltf_schema_rules.h).
+    std::string problems;
+    for (const std::string& p : gltfSchemaProblems(text)) problems += p + "\n";
+    EXPECT_EQ(problems, "") << path;
     // The samplers hold the nearest floats of the exact values.
     for (const ReadCamera& camera : read) {
       const glm::dvec3 p = sampled[size_t(camera.frame)].position;

@@ -3,5 +3,6 @@ if(FLYPATH_BUILD_TESTS)
   find_package(assimp REQUIRED)
   flypath_add_test(export_test
     SOURCES camera_conventions_test.cpp format_writers_test.cpp gltf_assimp_test.cpp
+      gltf_schema_test.cpp
     LIBS flypath_export nlohmann_json::nlohmann_json assimp::assimp)
 endif()
