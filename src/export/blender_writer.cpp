@@ -146,19 +146,18 @@ ExportedFiles writeBlenderScript(const CameraExport& cameras) {
                       cameras.height);
   text += fmt::format("FPS_INT = {}\nFPS_BASE = {}\nSENSOR_HEIGHT = 24.0\n", fpsInt,
                       double(fpsInt) / cameras.fps);
-  text += "FRAMES = [";
-  for (size_t i = 0; i < cameras.frames.size(); ++i)
-    text += fmt::format("{}{}", i ? ", " : "", cameras.frames[i].frame);
-  text += "]\nFOVS = [";
-  for (size_t i = 0; i < cameras.frames.size(); ++i)
-    text += fmt::format("{}{}", i ? ", " : "", cameras.frames[i].fovYDegrees);
-  text += "]\nAPERTURES = [";
-  for (size_t i = 0; i < cameras.frames.size(); ++i)
-    text += fmt::format("{}{}", i ? ", " : "", cameras.frames[i].apertureRadius);
-  text += "]\nFOCUS = [";
-  for (size_t i = 0; i < cameras.frames.size(); ++i)
-    text += fmt::format("{}{}", i ? ", " : "", cameras.frames[i].focusDistance);
-  text += "]\nMATRICES = [\n";
+  // One Python list a line: FRAMES, FOVS, APERTURES, FOCUS.
+  auto list = [&](const char* name, auto value) {
+    text += std::string(name) + " = [";
+    for (size_t i = 0; i < cameras.frames.size(); ++i)
+      text += fmt::format("{}{}", i ? ", " : "", value(cameras.frames[i]));
+    text += "]\n";
+  };
+  list("FRAMES", [](const path::CameraFrame& f) { return f.frame; });
+  list("FOVS", [](const path::CameraFrame& f) { return f.fovYDegrees; });
+  list("APERTURES", [](const path::CameraFrame& f) { return f.apertureRadius; });
+  list("FOCUS", [](const path::CameraFrame& f) { return f.focusDistance; });
+  text += "MATRICES = [\n";
   for (const path::CameraFrame& frame : cameras.frames) {
     const glm::dmat4 m = path::worldFromCamera(frame);
     text += "    [";

@@ -143,6 +143,12 @@ class BlenderReader : public FlypathCli {
     return r;
   }
 
+  // The scene and path rendered by flypath (work_/flypath/frame_####.exr) and, from the
+  // exported .py and the tessellated OBJ, by Cycles (work_/blender_####.png) at `frames`
+  // with `samples` per pixel.
+  void renderInFlypathAndCycles(const char* sceneText, const char* pathText,
+                                const std::vector<int>& frames, int samples);
+
   nlohmann::json sample(const std::string& path) const {
     const RunResult r = run({"sample", path, "--format", "json", "-q"});
     EXPECT_EQ(r.status, 0) << describe(r);
@@ -368,6 +374,35 @@ for f in frames:
     print("RENDERED", f)
 )PY";
 
+void BlenderReader::renderInFlypathAndCycles(const char* sceneText, const char* pathText,
+                                             const std::vector<int>& frames, int samples) {
+  writeFile(root_ / "scene.yaml", sceneText);
+  writeFile(root_ / "path.yaml", pathText);
+  std::string cycles = kCycles;
+  cycles.replace(cycles.find("samples = 16"), 12, "samples = " + std::to_string(samples));
+  writeFile(root_ / "cycles.py", cycles);
+  const std::string scene = (root_ / "scene.yaml").string(), path = (root_ / "path.yaml").string();
+  RunResult r = run({"tessellate", scene, "-o", (root_ / "scene.obj").string(), "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  r = run({"export", path, "-o", (root_ / "cams.py").string(), "--scene", scene, "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  fs::create_directories(work_ / "flypath");
+  std::string frameList, frameArgs;
+  for (int f : frames) {
+    frameList += (frameList.empty() ? "" : ",") + std::to_string(f);
+    frameArgs += " " + std::to_string(f);
+  }
+  r = run({"render", scene, path, "-o", (work_ / "flypath/frame_####.exr").string(), "--frames",
+           frameList, "-q"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  // Blender: the camera script first, then the OBJ and the render.
+  r = blender("--python " + shellQuote((root_ / "cams.py").string()) + " --python " +
+              shellQuote((root_ / "cycles.py").string()) + " -- " +
+              shellQuote((root_ / "scene.obj").string()) + " " +
+              shellQuote((work_ / "blender_%04d.png").string()) + frameArgs);
+  ASSERT_EQ(r.status, 0) << r.out;
+}
+
 // One channel of an image (-1: the last), as floats.
 std::vector<float> channel(const fs::path& file, int channel, int& width, int& height) {
   auto in = OIIO::ImageInput::open(file.string());
@@ -385,19 +420,10 @@ std::vector<float> channel(const fs::path& file, int channel, int& width, int& h
 }
 
 // The pixels whose value is above one half.
-std::vector<bool> mask(const fs::path& file, int channel, int& width, int& height) {
-  auto in = OIIO::ImageInput::open(file.string());
-  EXPECT_TRUE(in) << file;
-  if (!in) return {};
-  const OIIO::ImageSpec& spec = in->spec();
-  width = spec.width;
-  height = spec.height;
-  std::vector<float> pixels(size_t(width) * height * spec.nchannels);
-  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
-  std::vector<bool> inside(size_t(width) * height);
-  for (size_t i = 0; i < inside.size(); ++i)
-    inside[i] =
-        pixels[i * spec.nchannels + size_t(channel < 0 ? spec.nchannels - 1 : channel)] > 0.5f;
+std::vector<bool> mask(const fs::path& file, int channelIndex, int& width, int& height) {
+  const std::vector<float> values = channel(file, channelIndex, width, height);
+  std::vector<bool> inside(values.size());
+  for (size_t i = 0; i < values.size(); ++i) inside[i] = values[i] > 0.5f;
   return inside;
 }
 
@@ -419,24 +445,8 @@ int farFrom(const std::vector<bool>& a, const std::vector<bool>& b, int w, int h
 }
 
 TEST_F(BlenderReader, CyclesSilhouettesFromTheExportedCameraMatchAFlypathFrame) {
-  writeFile(root_ / "scene.yaml", kPrimitives);
-  writeFile(root_ / "path.yaml", kPrimitivesPath);
-  writeFile(root_ / "cycles.py", kCycles);
-  const std::string scene = (root_ / "scene.yaml").string(), path = (root_ / "path.yaml").string();
-  RunResult r = run({"tessellate", scene, "-o", (root_ / "scene.obj").string(), "-q"});
-  ASSERT_EQ(r.status, 0) << describe(r);
-  r = run({"export", path, "-o", (root_ / "cams.py").string(), "--scene", scene, "-q"});
-  ASSERT_EQ(r.status, 0) << describe(r);
-  fs::create_directories(work_ / "flypath");
-  r = run({"render", scene, path, "-o", (work_ / "flypath/frame_####.exr").string(), "--frames",
-           "0,24", "-q"});
-  ASSERT_EQ(r.status, 0) << describe(r);
-  // Blender: the camera script first, then the OBJ and the render.
-  r = blender("--python " + shellQuote((root_ / "cams.py").string()) + " --python " +
-              shellQuote((root_ / "cycles.py").string()) + " -- " +
-              shellQuote((root_ / "scene.obj").string()) + " " +
-              shellQuote((work_ / "blender_%04d.png").string()) + " 0 24");
-  ASSERT_EQ(r.status, 0) << r.out;
+  renderInFlypathAndCycles(kPrimitives, kPrimitivesPath, {0, 24}, 16);
+  if (HasFatalFailure()) return;
   for (const std::string frame : {"0000", "0024"}) {
     SCOPED_TRACE("frame " + frame);
     int w = 0, h = 0, bw = 0, bh = 0;
@@ -515,24 +525,8 @@ Spread spreadOf(const std::vector<float>& v, int w, int h) {
 }
 
 TEST_F(BlenderReader, CyclesDefocusThroughTheExportedLensIsFlypaths) {
-  writeFile(root_ / "scene.yaml", kDefocusScene);
-  writeFile(root_ / "path.yaml", kDefocusPath);
-  std::string cycles = kCycles;
-  cycles.replace(cycles.find("samples = 16"), 12, "samples = 256");
-  writeFile(root_ / "cycles.py", cycles);
-  const std::string scene = (root_ / "scene.yaml").string(), path = (root_ / "path.yaml").string();
-  RunResult r = run({"tessellate", scene, "-o", (root_ / "scene.obj").string(), "-q"});
-  ASSERT_EQ(r.status, 0) << describe(r);
-  r = run({"export", path, "-o", (root_ / "cams.py").string(), "--scene", scene, "-q"});
-  ASSERT_EQ(r.status, 0) << describe(r);
-  fs::create_directories(work_ / "flypath");
-  r = run({"render", scene, path, "-o", (work_ / "flypath/frame_####.exr").string(), "-q"});
-  ASSERT_EQ(r.status, 0) << describe(r);
-  r = blender("--python " + shellQuote((root_ / "cams.py").string()) + " --python " +
-              shellQuote((root_ / "cycles.py").string()) + " -- " +
-              shellQuote((root_ / "scene.obj").string()) + " " +
-              shellQuote((work_ / "blender_%04d.png").string()) + " 0 1 2");
-  ASSERT_EQ(r.status, 0) << r.out;
+  renderInFlypathAndCycles(kDefocusScene, kDefocusPath, {0, 1, 2}, 256);
+  if (HasFatalFailure()) return;
   std::vector<Spread> ours, theirs;
   for (const std::string frame : {"0000", "0001", "0002"}) {
     int w = 0, h = 0, bw = 0, bh = 0;
