@@ -1,7 +1,9 @@
 # Triangles: tessellation of NURBS surfaces, primitive shapes, mesh files in and out. No YAML,
 # no Embree. The only module that knows Assimp and meshoptimizer (decimation for previews).
+# TBB (private, as in render/) runs the patches of a tessellation in parallel.
 find_package(assimp REQUIRED)
 find_package(meshoptimizer REQUIRED)
+find_package(TBB REQUIRED)
 
 add_library(flypath_geometry
   gltf_facts.cpp
@@ -21,4 +23,5 @@ add_library(flypath_geometry
 target_include_directories(flypath_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_geometry
   PUBLIC flypath_spline flypath_core flypath_glm
-  PRIVATE assimp::assimp meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json flypath_warnings)
+  PRIVATE assimp::assimp meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json TBB::tbb
+    flypath_warnings)

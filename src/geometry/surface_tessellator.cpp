@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -10,6 +11,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "core/error.h"
 #include "geometry/mesh_welding.h"
@@ -170,9 +173,12 @@ double sampledSecondDerivative(const Curve& curve, double a, double b) {
 // Splits [a, b] of `curve` into uniform segments whose chords stay within `tolerance` at
 // their midpoints and quarter points (or into `fixedCount` segments); returns the parameters
 // inside (a, b), ascending.
+//
+// `demand` takes the largest segment count checked against `cap` (see PatchTessellator::
+// demand()).
 template <class Curve>
 std::vector<double> splitSpan(const Curve& curve, double a, double b, double tolerance,
-                              double noise, int fixedCount, std::size_t cap,
+                              double noise, int fixedCount, std::size_t cap, double& demand,
                               const std::string& name) {
   auto uniform = [&](int n) {
     std::vector<double> t;
@@ -184,6 +190,7 @@ std::vector<double> splitSpan(const Curve& curve, double a, double b, double tol
   const double second = sampledSecondDerivative(curve, a, b);
   double estimate = std::ceil((b - a) * std::sqrt(second / (8.0 * tolerance)));
   for (int attempt = 0;; ++attempt) {
+    demand = std::max(demand, std::isnan(estimate) ? HUGE_VAL : estimate);
     if (!(estimate <= double(cap)))
       throw Error(SourceLoc{name, 0, 0},
                   "tessellating to the tolerance " + text(tolerance / kSideShare) +
@@ -225,7 +232,8 @@ class PatchTessellator {
       : s_(surface), options_(options), budget_(budget), name_(name) {}
 
   // The mesh of the patch; `boundary` receives the indices of the vertices on the patch
-  // boundary (those that welding must consider).
+  // boundary (those that welding must consider). The mesh depends on the surface and the
+  // options alone: the budget only decides whether it throws (see demand()).
   TriangleMesh run(double& maxDeviation, std::vector<unsigned>& boundary) {
     setUp();
     buildCorners();
@@ -242,7 +250,17 @@ class PatchTessellator {
     return toMesh();
   }
 
+  // The largest number run() compared with the budget (NaN counted as infinite). A run that
+  // did not throw for budget B would not have thrown for any budget >= demand() either, and
+  // gives the same mesh; a run with a budget below demand() throws at the first check that
+  // exceeds it. So patches can be tessellated in parallel with the whole budget each, and
+  // a patch whose demand exceeds what the patches before it left is run again with that
+  // budget for the very error the serial loop gave.
+  double demand() const { return demand_; }
+
  private:
+  void noteDemand(double need) { demand_ = std::max(demand_, std::isnan(need) ? HUGE_VAL : need); }
+
   // Vertex table -------------------------------------------------------------------------
 
   unsigned addVertex(const glm::dvec2& param, const glm::dvec3& position) {
@@ -286,6 +304,7 @@ class PatchTessellator {
       double nu = 0.0, nv = 0.0;
       for (int n : uCounts_) nu += n;
       for (int n : vCounts_) nv += n;
+      noteDemand(2.0 * nu * nv);
       if (2.0 * nu * nv > double(budget_))
         throw Error(SourceLoc{name_, 0, 0},
                     "the resolution " + std::to_string(options_.resolution) + " gives " +
@@ -345,7 +364,7 @@ class PatchTessellator {
         auto curve = [&](double u) { return spline::evaluate(s_, u, v); };
         const std::vector<double> inside =
             splitSpan(curve, uBreaks_[i], uBreaks_[i + 1], tolerance, noise_,
-                      fixed_ ? uCounts_[i] : 0, budget_, name_);
+                      fixed_ ? uCounts_[i] : 0, budget_, demand_, name_);
         Side& side = hSide(i, j);
         side.vertices.push_back(corner(i, j));
         for (double u : inside) side.vertices.push_back(addSurfaceVertex(glm::dvec2(u, v)));
@@ -358,7 +377,7 @@ class PatchTessellator {
         auto curve = [&](double v) { return spline::evaluate(s_, u, v); };
         const std::vector<double> inside =
             splitSpan(curve, vBreaks_[j], vBreaks_[j + 1], tolerance, noise_,
-                      fixed_ ? vCounts_[j] : 0, budget_, name_);
+                      fixed_ ? vCounts_[j] : 0, budget_, demand_, name_);
         Side& side = vSide(i, j);
         side.vertices.push_back(corner(i, j));
         for (double v : inside) side.vertices.push_back(addSurfaceVertex(glm::dvec2(u, v)));
@@ -412,7 +431,7 @@ class PatchTessellator {
     for (int k = 0; k < spans; ++k) {
       const std::vector<double> inside =
           splitSpan(evaluateCurve, breaks[k], breaks[k + 1], kSideShare * options_.tolerance,
-                    noise_, counts[k], budget_, name_);
+                    noise_, counts[k], budget_, demand_, name_);
       std::vector<unsigned> vertices{breakVertex[k]};
       for (double sParam : inside) {
         const double t = canonical.reversed ? b - sParam * (b - a) : a + sParam * (b - a);
@@ -494,6 +513,7 @@ class PatchTessellator {
     const std::size_t triangleMark = triangles_.size();
     double previous = HUGE_VAL;
     for (int attempt = 0;; ++attempt) {
+      noteDemand(2.0 * (nu + 1) * (nv + 1) + double(triangles_.size()));
       if (!(2.0 * (nu + 1) * (nv + 1) + double(triangles_.size()) <= double(budget_)))
         throw Error(SourceLoc{name_, 0, 0},
                     fixed_ ? "the resolution " + std::to_string(options_.resolution) +
@@ -687,7 +707,21 @@ class PatchTessellator {
   std::vector<glm::dvec2> params_;
   std::vector<glm::uvec3> triangles_;
   double maxDeviation_ = 0.0;
+  double demand_ = 0.0;
 };
+
+// One patch tessellated on its own, or the error it threw.
+struct PatchResult {
+  TriangleMesh mesh;
+  double deviation = 0.0;
+  std::vector<unsigned> boundary;
+  double demand = 0.0;
+  std::exception_ptr error;
+};
+
+std::string patchName(const std::string& name, std::size_t count, std::size_t k) {
+  return count == 1 ? name : name + " (patch " + std::to_string(k) + ")";
+}
 
 }  // namespace
 
@@ -726,21 +760,44 @@ Tessellation tessellate(const spline::NurbsSurface& surface, const TessellationO
 Tessellation tessellate(std::span<const spline::NurbsSurface> patches,
                         const TessellationOptions& options, const std::string& name) {
   if (auto problem = optionsProblem(options)) throw Error(SourceLoc{name, 0, 0}, *problem);
+  // The patches in parallel (TBB, over the threads of the calling arena: tbb::global_control
+  // or a task_arena limits them), each with the whole triangle budget; every patch's mesh
+  // depends on that patch alone, so the result is the serial loop's, bit for bit, whatever
+  // the threads.
+  std::vector<PatchResult> parts(patches.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, patches.size(), 1),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t k = range.begin(); k != range.end(); ++k) {
+                        PatchResult& part = parts[k];
+                        try {
+                          PatchTessellator tessellator(patches[k], options, options.maxTriangles,
+                                                       patchName(name, patches.size(), k));
+                          part.mesh = tessellator.run(part.deviation, part.boundary);
+                          part.demand = tessellator.demand();
+                        } catch (...) {
+                          part.error = std::current_exception();
+                        }
+                      }
+                    });
+  // Joined in patch order, as the serial loop did: each patch's budget is what those before
+  // it left. A patch that failed, or would have failed with that budget, runs again with it,
+  // alone, for the serial loop's error (PatchTessellator::demand()).
   Tessellation result;
   result.mesh.name = name;
   std::vector<unsigned> boundary;
   for (std::size_t k = 0; k < patches.size(); ++k) {
-    const std::string patchName =
-        patches.size() == 1 ? name : name + " (patch " + std::to_string(k) + ")";
+    PatchResult& part = parts[k];
     const std::size_t budget = options.maxTriangles - result.mesh.triangles.size();
-    double deviation = 0.0;
-    std::vector<unsigned> partBoundary;
-    TriangleMesh part =
-        PatchTessellator(patches[k], options, budget, patchName).run(deviation, partBoundary);
-    result.maxDeviation = std::max(result.maxDeviation, deviation);
+    if (part.error || part.demand > double(budget)) {
+      part = PatchResult{};
+      part.mesh = PatchTessellator(patches[k], options, budget, patchName(name, patches.size(), k))
+                      .run(part.deviation, part.boundary);
+    }
+    result.maxDeviation = std::max(result.maxDeviation, part.deviation);
     const unsigned offset = unsigned(result.mesh.positions.size());
-    for (unsigned i : partBoundary) boundary.push_back(offset + i);
-    appendMesh(result.mesh, part);
+    for (unsigned i : part.boundary) boundary.push_back(offset + i);
+    appendMesh(result.mesh, part.mesh);
+    part.mesh = TriangleMesh();  // freed as it is joined
   }
   result.mesh.name = name;
   // Shared boundaries to shared positions, then drop what collapsed (the poles).

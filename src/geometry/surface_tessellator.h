@@ -72,7 +72,9 @@ struct Tessellation {
 // (spline::surfaceProblem) or of order 1 (discontinuous), the tolerance is below what double
 // precision resolves on the patch (1e-12 of its size), or the result would have more than
 // options.maxTriangles triangles. The mesh passes meshProblem. `name` names the mesh and the
-// errors.
+// errors. The patches are tessellated in parallel on the calling TBB arena's threads
+// (tbb::global_control limits them); the mesh, the deviation and the errors are those of one
+// patch after the other, bit for bit, whatever the threads.
 Tessellation tessellate(const spline::NurbsSurface& surface, const TessellationOptions& options,
                         const std::string& name = {});
 Tessellation tessellate(std::span<const spline::NurbsSurface> patches,

@@ -1,4 +1,6 @@
 if(FLYPATH_BUILD_TESTS)
+  # TBB directly too: the thread tests limit the tessellation's threads (tbb::global_control).
+  find_package(TBB REQUIRED)
   flypath_add_test(geometry_test
     SOURCES
       gltf_scene_test.cpp
@@ -13,8 +15,9 @@ if(FLYPATH_BUILD_TESTS)
       nurbs_shapes_test.cpp
       primitives_test.cpp
       surface_tessellator_test.cpp
+      surface_tessellator_threads_test.cpp
       triangle_mesh_test.cpp
-    LIBS flypath_geometry)
+    LIBS flypath_geometry TBB::tbb)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
   flypath_add_benchmark(geometry_benchmark

@@ -1,7 +1,9 @@
 // Tessellation throughput: triangles per second for a set of bicubic patches (an 8 x 8
 // quilt of Bezier patches sharing their boundaries, heights up to 0.2 over the unit square)
 // at tolerances 1e-2, 1e-3 and 1e-4, welding and checks included. Also the NURBS sphere and
-// torus for comparison. Prints figures; judges nothing.
+// torus for comparison. Prints figures; judges nothing. The patches of a set are tessellated in
+// parallel (TBB, every core unless limited), so the times and rates are wall-clock times
+// (UseRealTime); on a shared machine compare runs made side by side.
 
 #include <benchmark/benchmark.h>
 
@@ -38,6 +40,7 @@ void BM_BicubicPatchSet(benchmark::State& state) {
 BENCHMARK(BM_BicubicPatchSet)
     ->DenseRange(2, 4)
     ->ArgName("tolerance_1e-")
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 void BM_NurbsSphere(benchmark::State& state) {

@@ -174,7 +174,7 @@ for k in "${!builds[@]}"; do b=${builds[$k]}; want 6 || break
   bench=$b/tests/geometry/geometry_benchmark
   if [ -x "$bench" ]; then
     l=$(load)
-    rate=$("$bench" --benchmark_filter='BM_BicubicPatchSet/tolerance_1e-:3$' \
+    rate=$("$bench" --benchmark_filter='BM_BicubicPatchSet/tolerance_1e-:3(/real_time)?$' \
       --benchmark_repetitions="$runs" --benchmark_report_aggregates_only=true 2>/dev/null |
       awk '/^BM_/ && !/_mean|_stddev|_cv/ { for (i = 1; i <= NF; ++i) if ($i ~ /^triangles\/s=/) { sub("triangles/s=", "", $i); r = $i } } END { print r }')
     line "6 tessellation, bicubic patches at 1e-3 (target >= 3M/s)" "${rate:-?} triangles/s; load $l" "${names[$k]}"
