@@ -238,9 +238,51 @@ GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& wher
 
   GltfFacts facts;
   if (const auto materials = document.find("materials");
-      materials != document.end() && materials->is_array())
-    for (const json& material : *materials) facts.materials.push_back(materialFacts(material));
+      materials != document.end() && materials->is_array() && !materials->empty()) {
+    for (json& material : *materials) {
+      facts.materials.push_back(materialFacts(material));
+      if (material.is_object()) material["name"] = gltfMaterialTag(facts.materials.size() - 1);
+    }
+    const std::string tagged = document.dump();
+    if (!binary) {
+      facts.taggedFile = tagged;
+    } else {
+      // The header and the tagged JSON chunk (padded with spaces to 4 bytes, as the
+      // specification asks), then the file's other chunks as they are.
+      std::string chunk = tagged;
+      while (chunk.size() % 4 != 0) chunk += ' ';
+      const std::size_t rest =
+          20 +
+          std::size_t(littleEndian32(reinterpret_cast<const unsigned char*>(bytes.data()) + 12));
+      std::string out = bytes.substr(0, 12);
+      const auto put32 = [&](std::size_t at, std::uint32_t v) {
+        for (int k = 0; k < 4; ++k) out[at + std::size_t(k)] = char((v >> (8 * k)) & 0xffu);
+      };
+      out += std::string(8, '\0');
+      put32(12, std::uint32_t(chunk.size()));
+      put32(16, 0x4E4F534Au);
+      out += chunk;
+      if (rest < bytes.size()) out.append(bytes, rest, std::string::npos);
+      put32(8, std::uint32_t(out.size()));
+      facts.taggedFile = std::move(out);
+    }
+  }
   return facts;
+}
+
+std::string gltfMaterialTag(std::size_t index) {
+  return "flypath-gltf-material-" + std::to_string(index);
+}
+
+int gltfMaterialIndex(const std::string& name) {
+  static const std::string prefix = "flypath-gltf-material-";
+  if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size()) return -1;
+  int index = 0;
+  for (std::size_t i = prefix.size(); i < name.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(name[i])) || index > 100000000) return -1;
+    index = 10 * index + (name[i] - '0');
+  }
+  return index;
 }
 
 }  // namespace flypath::geometry

@@ -7,6 +7,7 @@
 // (KHR_texture_transform as written, KHR_materials_emissive_strength, alphaMode and
 // alphaCutoff, doubleSided, the normal texture's scale).
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -47,7 +48,17 @@ struct GltfMaterialFacts {
 
 struct GltfFacts {
   std::vector<GltfMaterialFacts> materials;
+  // The file as Assimp is to read it: the same glTF with each material's name replaced by
+  // gltfMaterialTag(its index), or empty when the file has no materials. Assimp 5.2 orders
+  // its materials by first use and drops unused ones, and glTF names may be missing or
+  // repeated, so the tag is what matches Assimp's material m to the file's entry.
+  std::string taggedFile;
 };
+
+// The name readGltfFacts gives material `index` in GltfFacts::taggedFile.
+std::string gltfMaterialTag(std::size_t index);
+// The index a tag names, or -1 when `name` is not a tag.
+int gltfMaterialIndex(const std::string& name);
 
 // The glTF extensions a file may require and still be read: they change materials only.
 // Anything else in `extensionsRequired` (KHR_draco_mesh_compression, EXT_meshopt_compression,

@@ -10,7 +10,9 @@
 #include <fstream>
 #include <initializer_list>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/mesh.h>
@@ -228,6 +230,7 @@ ImportedMaterial importMaterial(const aiScene& scene, const aiMaterial& source,
     material.emission = glm::dvec3(std::max(0.0f, emissive.r), std::max(0.0f, emissive.g),
                                    std::max(0.0f, emissive.b));
   if (facts) {
+    material.name = facts->name;  // Assimp read the tag in its place
     // The JSON's own values: Assimp 5.2 converts texture transforms to its own convention
     // and may or may not apply the emissive strength.
     if (std::isfinite(facts->emissiveStrength) && facts->emissiveStrength > 0.0)
@@ -275,8 +278,13 @@ void importMaterials(const aiScene& scene, const std::filesystem::path& file, co
         (source->Get(AI_MATKEY_NAME, name) == AI_SUCCESS &&
          std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME))
       continue;
-    // Assimp keeps glTF's material order (its placeholder, if any, comes after them).
-    const GltfMaterialFacts* own = m < facts.materials.size() ? &facts.materials[m] : nullptr;
+    // The file's own entry, by the tag readScene gave it (Assimp's placeholder for
+    // primitives without a material has none).
+    const int index =
+        source->Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? gltfMaterialIndex(name.C_Str()) : -1;
+    const GltfMaterialFacts* own = index >= 0 && std::size_t(index) < facts.materials.size()
+                                       ? &facts.materials[std::size_t(index)]
+                                       : nullptr;
     materialOf[m] = int(model.materials.size());
     model.materials.push_back(importMaterial(scene, *source, file, loc, own));
   }
@@ -420,6 +428,24 @@ void checkMeshFile(const std::filesystem::path& file, const SourceLoc& loc) {
   }
 }
 
+// Assimp's file system, but for one file, whose bytes it is given (a glTF with its materials
+// tagged: gltf_facts.h); the files it refers to (buffers, images) are read from disk.
+class TaggedFileSystem : public Assimp::DefaultIOSystem {
+ public:
+  TaggedFileSystem(std::string path, std::string bytes)
+      : path_(std::move(path)), bytes_(std::move(bytes)) {}
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (file != nullptr && ComparePaths(file, path_.c_str()))
+      return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(bytes_.data()),
+                                        bytes_.size());
+    return DefaultIOSystem::Open(file, mode);
+  }
+
+ private:
+  std::string path_;
+  std::string bytes_;
+};
+
 const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
                          const SourceLoc& loc, GltfFacts* facts, bool keepNodes) {
   checkMeshFile(file, loc);
@@ -429,6 +455,10 @@ const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path
   // change the geometry refused rather than misread.
   if (isGltfFile(file)) {
     GltfFacts read = readGltfFacts(file, loc);
+    // Assimp reads the materials under their tags, so they can be told apart (the importer
+    // owns the file system).
+    if (facts && !read.taggedFile.empty())
+      importer.SetIOHandler(new TaggedFileSystem(file.string(), std::move(read.taggedFile)));
     if (facts) *facts = std::move(read);
   }
 

@@ -3,7 +3,7 @@ if(FLYPATH_BUILD_TESTS)
   flypath_add_test(app_test
     SOURCES flypath_cli_test.cpp render_command_test.cpp tessellate_command_test.cpp
       plot_command_test.cpp output_folder_test.cpp plot_view_test.cpp plot_view_browser_test.cpp authored_path_command_test.cpp
-      render_faults_test.cpp gltf_render_test.cpp
+      render_faults_test.cpp gltf_render_test.cpp spot_texture_test.cpp
       auto_exposure_test.cpp quick_start_test.cpp render_budget_test.cpp
       export_command_test.cpp export_blender_test.cpp render_video_test.cpp render_lens_test.cpp
       asset_commands_test.cpp

@@ -3,8 +3,10 @@
 // that come before Assimp (JSON syntax, version, required extensions) with their whole texts.
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -145,6 +147,58 @@ TEST_F(GltfScene, MaterialsCarryTheirMapsAlphaSidednessAndTransforms) {
   EXPECT_EQ(plain.emission, glm::dvec3(0.0));
 }
 
+// Assimp 5.2 orders a glTF's materials by first use and drops unused ones, and glTF names may
+// be missing or repeated: each part still gets the values of the material its primitive
+// names (readScene hands Assimp the materials under index tags, gltf_facts.h).
+TEST_F(GltfScene, EachPrimitiveGetsItsOwnMaterialWhateverAssimpsOrder) {
+  const std::string materials = R"([{"name": "dup", "alphaMode": "BLEND"},
+    {"name": "dup", "doubleSided": true},
+    {"alphaMode": "MASK", "alphaCutoff": 0.25}])";
+  const std::string nodes =
+      R"([{"name": "first", "mesh": 0}, {"name": "second", "mesh": 1, "translation": [0, 0, 5]}])";
+  const fs::path file = folder_ / "order.gltf";
+  testing::writeGltfFile(file, materials, "[]", nodes, "[0, 1]");
+  // Two meshes: the first node's uses material 2, the second's material 1; 0 is unused.
+  std::string json;
+  {
+    std::ifstream in(file);
+    json.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string one = R"("indices": 3, "material": 0}]}])";
+  const std::size_t at = json.find(one);
+  ASSERT_NE(at, std::string::npos);
+  json.replace(at, one.size(),
+               R"("indices": 3, "material": 2}]},
+    {"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                     "indices": 3, "material": 1}]}])");
+  std::ofstream(file, std::ios::trunc) << json;
+
+  const ImportedModel model = importGltfScene(file, where_);
+  ASSERT_EQ(model.materials.size(), 2u);  // the unused one is not imported
+  ASSERT_EQ(model.parts.size(), 2u);
+  EXPECT_EQ(model.parts[0].node, "first");
+  EXPECT_EQ(model.parts[1].node, "second");
+  const ImportedMaterial& mask = model.materials.at(std::size_t(model.parts[0].material));
+  EXPECT_EQ(mask.name, "");
+  EXPECT_EQ(mask.alphaMode, AlphaMode::Mask);
+  EXPECT_EQ(mask.alphaCutoff, 0.25);
+  EXPECT_FALSE(mask.doubleSided);
+  const ImportedMaterial& sided = model.materials.at(std::size_t(model.parts[1].material));
+  EXPECT_EQ(sided.name, "dup");
+  EXPECT_EQ(sided.alphaMode, AlphaMode::Opaque);
+  EXPECT_TRUE(sided.doubleSided);
+
+  // type: mesh reads the same file into one part per material, with the same values.
+  const ImportedModel merged = importModel(file, where_);
+  ASSERT_EQ(merged.parts.size(), 2u);
+  for (const MeshPart& part : merged.parts) {
+    const ImportedMaterial& m = merged.materials.at(std::size_t(part.material));
+    const bool raised = hasVertex(part.mesh, {1, 1, 5});
+    EXPECT_EQ(raised, m.doubleSided) << m.name;
+    EXPECT_EQ(!raised, m.alphaMode == AlphaMode::Mask) << m.name;
+  }
+}
+
 TEST_F(GltfScene, BrokenJsonIsAnErrorAtItsLineAndColumn) {
   const fs::path file = folder_ / "broken.gltf";
   std::ofstream(file) << "{\n  \"asset\": {\"version\": \"2.0\"},\n  \"meshes\": [,]\n}\n";
@@ -179,6 +233,92 @@ TEST_F(GltfScene, RequiredGeometryExtensionsAreRefusedWhereTheFileNamesThem) {
   testing::writeGltfFile(file, kPlainMaterial, "[]", R"([{"mesh": 0}])", "[0]",
                          R"("extensionsUsed": ["KHR_draco_mesh_compression"],)");
   EXPECT_EQ(errorOf(file), "no error");
+}
+
+// A .glb (binary glTF 2.0: a 12-byte header, the JSON chunk, the BIN chunk) holding the quad
+// with its colour image in the BIN chunk too: the JSON is read from its chunk (the material's
+// doubleSided and alphaMode come from it), the mesh and the image from the buffer (the image
+// written once to $TMPDIR/flypath-textures/, byte for byte); a JSON chunk that does not parse
+// is an error at its byte, and a chunk longer than the file is refused before Assimp sees it.
+TEST_F(GltfScene, GlbFilesAreReadFromTheirChunks) {
+  testing::writeGltfFile(folder_ / "quad.gltf",
+                         R"([{"name": "glb", "doubleSided": true, "alphaMode": "MASK",
+                             "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}])",
+                         R"([{"bufferView": 4, "mimeType": "image/png"}])");
+  std::string json, bin;
+  {
+    std::ifstream gltfIn(folder_ / "quad.gltf"), binIn(folder_ / "quad.bin", std::ios::binary);
+    json.assign(std::istreambuf_iterator<char>(gltfIn), std::istreambuf_iterator<char>());
+    bin.assign(std::istreambuf_iterator<char>(binIn), std::istreambuf_iterator<char>());
+  }
+  ASSERT_EQ(bin.size(), 140u);
+  // Stand-in image bytes (the importer does not decode images), 4-byte aligned after the mesh.
+  const std::string image = "\x89PNG flypath glb test image bytes";
+  const std::string imageOffset = std::to_string(bin.size());
+  bin += image;
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = json.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    json.replace(at, from.size(), to);
+  };
+  // One buffer without a uri (the BIN chunk), and a fifth view for the image.
+  replace(R"("byteLength": 140, "uri": "quad.bin")",
+          R"("byteLength": )" + std::to_string(bin.size()));
+  replace(R"({"buffer": 0, "byteOffset": 128, "byteLength": 12}])",
+          R"({"buffer": 0, "byteOffset": 128, "byteLength": 12},
+                  {"buffer": 0, "byteOffset": )" +
+              imageOffset + R"(, "byteLength": )" + std::to_string(image.size()) + "}]");
+  const auto glb = [](std::string chunk, std::string data) {
+    while (chunk.size() % 4 != 0) chunk += ' ';
+    while (data.size() % 4 != 0) data += '\0';
+    std::string out;
+    const auto u32 = [&](std::uint32_t v) {
+      for (int k = 0; k < 4; ++k) out += char((v >> (8 * k)) & 0xffu);
+    };
+    out += "glTF";
+    u32(2);
+    u32(std::uint32_t(12 + 8 + chunk.size() + 8 + data.size()));
+    u32(std::uint32_t(chunk.size()));
+    u32(0x4E4F534Au);  // JSON
+    out += chunk;
+    u32(std::uint32_t(data.size()));
+    u32(0x004E4942u);  // BIN
+    out += data;
+    return out;
+  };
+  fs::remove(folder_ / "quad.bin");  // nothing but the .glb is read
+  std::ofstream(folder_ / "quad.glb", std::ios::binary) << glb(json, bin);
+
+  const ImportedModel model = importGltfScene(folder_ / "quad.glb", where_);
+  ASSERT_EQ(model.parts.size(), 1u);
+  EXPECT_TRUE(hasVertex(model.parts[0].mesh, {1, 1, 0}));
+  EXPECT_TRUE(hasVertex(model.parts[0].mesh, {-1, -1, 0}));
+  ASSERT_EQ(model.materials.size(), 1u);
+  const ImportedMaterial& material = model.materials[0];
+  EXPECT_EQ(material.name, "glb");
+  EXPECT_TRUE(material.doubleSided);  // from the JSON chunk
+  EXPECT_EQ(material.alphaMode, AlphaMode::Mask);
+  const fs::path texture = material.colorTexture;
+  EXPECT_EQ(texture.parent_path(), fs::temp_directory_path() / "flypath-textures");
+  EXPECT_EQ(texture.extension(), ".png");
+  std::ifstream written(texture, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(written)),
+                          std::istreambuf_iterator<char>());
+  EXPECT_EQ(bytes, image);
+
+  std::ofstream(folder_ / "broken.glb", std::ios::binary) << glb("{\"asset\": [}", bin);
+  EXPECT_EQ(errorOf(folder_ / "broken.glb"),
+            "s.yaml:4:5: error: the glTF file '" + (folder_ / "broken.glb").string() +
+                "': its JSON chunk does not parse at byte 11: syntax error while parsing value - "
+                "unexpected '}'; expected '[', '{', or a literal");
+  std::string truncated = glb(json, bin);
+  truncated.resize(40);
+  std::ofstream(folder_ / "cut.glb", std::ios::binary) << truncated;
+  EXPECT_EQ(errorOf(folder_ / "cut.glb"), "s.yaml:4:5: error: the glTF file '" +
+                                              (folder_ / "cut.glb").string() +
+                                              "' is not a valid .glb: its JSON chunk claims " +
+                                              std::to_string((json.size() + 3) / 4 * 4) +
+                                              " bytes but the file has only 20 after the header");
 }
 
 TEST_F(GltfScene, OtherVersionsAndFilesAreLocatedErrors) {
