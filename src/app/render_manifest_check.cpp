@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "geometry/mesh_import.h"
 
 namespace flypath::app {
 
@@ -57,6 +58,32 @@ sequence::RenderManifest renderManifest(const std::string& sceneFile, const std:
     manifest.inputs.emplace_back(
         "environment " + std::filesystem::path(scene.environment.file).filename().string(),
         sequence::fileFingerprint(scene.environment.file));
+  // The files the scene pulls in besides: the mesh files' own (an OBJ's MTL files and
+  // textures, a glTF's buffers and images) and the textures its materials name, each once,
+  // named by their path from the scene file's folder. Missing ones are left to the scene
+  // build's located error.
+  const std::filesystem::path sceneFolder = std::filesystem::path(sceneFile).parent_path();
+  std::vector<std::filesystem::path> seen;
+  const auto pullIn = [&](const std::string& kind, const std::filesystem::path& file) {
+    std::error_code ec;
+    const std::filesystem::path normal = file.lexically_normal();
+    if (std::find(seen.begin(), seen.end(), normal) != seen.end() ||
+        !std::filesystem::is_regular_file(normal, ec))
+      return;
+    seen.push_back(normal);
+    std::filesystem::path shown = normal.lexically_relative(sceneFolder);
+    if (shown.empty()) shown = normal;
+    manifest.inputs.emplace_back(kind + " " + shown.generic_string(),
+                                 sequence::fileFingerprint(normal));
+  };
+  for (const scene::ObjectDescription& object : scene.objects)
+    if (const auto* mesh = std::get_if<scene::MeshShape>(&object.shape))
+      for (const geometry::ReferencedFile& file : geometry::meshFileReferences(mesh->file))
+        pullIn(file.kind, file.file);
+  for (const scene::Material& material : scene.materials)
+    for (const std::string* texture : {&material.colorTexture, &material.metallicRoughnessTexture,
+                                       &material.emissionTexture, &material.normalTexture})
+      if (!texture->empty()) pullIn("texture", *texture);
   const std::string format = extensionOf(outputPattern);
   auto& s = manifest.settings;
   s.emplace_back("size", std::to_string(settings.width) + "x" + std::to_string(settings.height));
@@ -65,7 +92,8 @@ sequence::RenderManifest renderManifest(const std::string& sceneFile, const std:
   s.emplace_back("seed", std::to_string(settings.seed));
   s.emplace_back("seed_mode",
                  settings.seedMode == render::SeedMode::Animated ? "animated" : "fixed");
-  if (scene.render.shutter > 0.0) s.emplace_back("shutter", fmt::format("{}", scene.render.shutter));
+  if (scene.render.shutter > 0.0)
+    s.emplace_back("shutter", fmt::format("{}", scene.render.shutter));
   s.emplace_back("format", format);
   s.emplace_back("alpha", alpha ? "yes" : "no");
   if (format == "exr")

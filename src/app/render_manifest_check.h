@@ -14,10 +14,11 @@
 namespace flypath::app {
 
 // What the manifest records for a render: the contents of the scene, the path, every mesh
-// file the scene uses and its environment map; the resolved size, spp, bounces, seed and seed mode;
-// the file format and what changes its bytes (alpha, EXR compression, the exposure of tone-mapped
-// formats: `exposure` as set, "auto" or the stops); and, as a note, the Embree kernels asked
-// for (--isa).
+// file the scene uses, its environment map, and the files these pull in (an OBJ's MTL files
+// and their textures, a glTF's buffers and images, the textures the scene's materials name); the
+// resolved size, spp, bounces, seed and seed mode; the file format and what changes its bytes
+// (alpha, EXR compression, the exposure of tone-mapped formats: `exposure` as set, "auto" or the
+// stops); and, as a note, the Embree kernels asked for (--isa).
 sequence::RenderManifest renderManifest(const std::string& sceneFile, const std::string& pathFile,
                                         const scene::SceneDescription& scene,
                                         const render::ResolvedSettings& settings,

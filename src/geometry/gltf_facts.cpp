@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -268,6 +269,59 @@ GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& wher
     }
   }
   return facts;
+}
+
+std::vector<ReferencedFile> gltfReferencedFiles(const std::filesystem::path& file) {
+  std::vector<ReferencedFile> files;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return files;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  json document;
+  try {
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    document = json::parse(extension == ".glb" ? glbJson(file, bytes, SourceLoc{}) : bytes);
+  } catch (const std::exception&) {
+    return files;  // readGltfFacts says what is wrong with it
+  }
+  if (!document.is_object()) return files;
+  const auto add = [&](const char* kind, const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return;
+    for (const ReferencedFile& seen : files)
+      if (seen.file == path) return;
+    files.push_back(ReferencedFile{kind, path});
+  };
+  const std::pair<const char*, const char*> lists[] = {{"buffers", "buffer"},
+                                                       {"images", "texture"}};
+  for (const auto& [member, kind] : lists) {
+    const auto list = document.find(member);
+    if (list == document.end() || !list->is_array()) continue;
+    for (const json& entry : *list) {
+      if (!entry.is_object()) continue;
+      const auto uri = entry.find("uri");
+      if (uri == entry.end() || !uri->is_string()) continue;
+      const std::string reference = uri->get<std::string>();
+      if (reference.rfind("data:", 0) == 0) continue;  // in the file itself
+      const std::filesystem::path folder = file.parent_path();
+      add(kind, folder / reference);
+      // URIs may be percent-encoded ("my%20texture.png").
+      std::string decoded;
+      for (std::size_t i = 0; i < reference.size(); ++i) {
+        if (reference[i] == '%' && i + 2 < reference.size() &&
+            std::isxdigit(static_cast<unsigned char>(reference[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(reference[i + 2]))) {
+          decoded += char(std::stoi(reference.substr(i + 1, 2), nullptr, 16));
+          i += 2;
+        } else {
+          decoded += reference[i];
+        }
+      }
+      if (decoded != reference) add(kind, folder / decoded);
+    }
+  }
+  return files;
 }
 
 std::string gltfMaterialTag(std::size_t index) {

@@ -16,6 +16,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/source_loc.h"
+#include "geometry/referenced_file.h"
 
 namespace flypath::geometry {
 
@@ -54,6 +55,12 @@ struct GltfFacts {
   // repeated, so the tag is what matches Assimp's material m to the file's entry.
   std::string taggedFile;
 };
+
+// The external buffers and images of a .gltf or .glb (their `uri`s, resolved against the
+// file's folder, percent-decoded too; data URIs and the .glb's own chunk are in the file
+// itself), each once, only those that exist (a missing one is the loader's error). Nothing
+// when the file cannot be read or its JSON does not parse (readGltfFacts says why).
+std::vector<ReferencedFile> gltfReferencedFiles(const std::filesystem::path& file);
 
 // The name readGltfFacts gives material `index` in GltfFacts::taggedFile.
 std::string gltfMaterialTag(std::size_t index);

@@ -350,6 +350,13 @@ ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& wh
   return model;
 }
 
+std::vector<ReferencedFile> meshFileReferences(const std::filesystem::path& file) {
+  const std::string extension = lowerExtension(file);
+  if (extension == ".obj") return objReferencedFiles(file);
+  if (isGltfFile(file)) return gltfReferencedFiles(file);
+  return {};
+}
+
 ImportedModel importGltfScene(const std::filesystem::path& file, const SourceLoc& where,
                               bool yUpToZUp) {
   const SourceLoc loc = where.file.empty() ? SourceLoc{file.string(), 0, 0} : where;

@@ -11,6 +11,7 @@
 
 #include "core/source_loc.h"
 #include "geometry/gltf_facts.h"
+#include "geometry/referenced_file.h"
 #include "geometry/triangle_mesh.h"
 
 namespace flypath::geometry {
@@ -83,6 +84,11 @@ struct ImportedModel {
 // for a texture file that does not exist.
 ImportedModel importModel(const std::filesystem::path& file, const SourceLoc& where = {},
                           bool yUpToZUp = false);
+
+// The files reading `file` (a mesh file) reads besides it, that exist: an OBJ's MTL files
+// and their map_Kd textures, a glTF's external buffers and images (geometry/obj_reader.h,
+// gltf_facts.h); none for PLY. Reads little: no geometry is parsed.
+std::vector<ReferencedFile> meshFileReferences(const std::filesystem::path& file);
 
 // A glTF file as a scene: like importModel, but one part per (node, material) of every node
 // that holds a mesh, in the order of a depth-first walk of the node tree, each node's mesh

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -98,6 +99,19 @@ std::string_view restOfLine(const char* p, const char* end) {
   while (q < end && *q != '\n') ++q;
   while (q > p && isBlank(q[-1])) --q;
   return std::string_view(p, std::size_t(q - p));
+}
+
+// The names of an `mtllib` statement (what follows the keyword), separated by blanks (a name
+// with blanks cannot be told apart: take the words).
+void appendMtllibNames(std::string_view names, std::vector<std::string>& out) {
+  std::size_t i = 0;
+  while (i < names.size()) {
+    while (i < names.size() && isBlank(names[i])) ++i;
+    std::size_t j = i;
+    while (j < names.size() && !isBlank(names[j])) ++j;
+    if (j > i) out.emplace_back(names.substr(i, j - i));
+    i = j;
+  }
 }
 
 std::string shownToken(const char* p, const char* end) {
@@ -286,16 +300,7 @@ class ChunkParser {
       material_ = int(found - out_.materials.begin());
       if (found == out_.materials.end()) out_.materials.push_back(name);
     } else if (startsWord(p, end, "mtllib")) {
-      // Names separated by blanks (a name with blanks cannot be told apart: take the words).
-      const std::string_view names = restOfLine(p + 6, end);
-      std::size_t i = 0;
-      while (i < names.size()) {
-        while (i < names.size() && isBlank(names[i])) ++i;
-        std::size_t j = i;
-        while (j < names.size() && !isBlank(names[j])) ++j;
-        if (j > i) out_.mtllibs.emplace_back(names.substr(i, j - i));
-        i = j;
-      }
+      appendMtllibNames(restOfLine(p + 6, end), out_.mtllibs);
     }
   }
 
@@ -366,6 +371,42 @@ void readMtl(const std::filesystem::path& file, std::vector<MtlMaterial>& materi
 }
 
 }  // namespace
+
+std::vector<ReferencedFile> objReferencedFiles(const std::filesystem::path& file) {
+  std::vector<ReferencedFile> files;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return files;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The mtllib statements, as the reader finds them: at the start of a line, after blanks.
+  std::vector<std::string> mtllibs;
+  const char* p = bytes.data();
+  const char* const end = p + bytes.size();
+  while (p < end) {
+    const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
+    if (lineEnd == nullptr) lineEnd = end;
+    const char* q = p;
+    while (q < lineEnd && isBlank(*q)) ++q;
+    if (startsWord(q, lineEnd, "mtllib")) appendMtllibNames(restOfLine(q + 6, lineEnd), mtllibs);
+    p = lineEnd + 1;
+  }
+  const auto add = [&](const char* kind, const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return;
+    for (const ReferencedFile& seen : files)
+      if (seen.file == path) return;
+    files.push_back(ReferencedFile{kind, path});
+  };
+  std::vector<MtlMaterial> materials;
+  for (const std::string& lib : mtllibs) {
+    const std::filesystem::path path = resolveMeshPath(file, lib);
+    add("material library", path);
+    readMtl(path, materials);
+  }
+  // The textures resolve against the mesh file, as readObjFile resolves them.
+  for (const MtlMaterial& material : materials)
+    if (!material.texture.empty()) add("texture", resolveMeshPath(file, material.texture));
+  return files;
+}
 
 ImportedModel readObjFile(const std::filesystem::path& file, const SourceLoc& loc, bool byMaterial,
                           bool yUpToZUp) {

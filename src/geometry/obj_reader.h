@@ -5,9 +5,11 @@
 // file; see README, "Mesh files").
 
 #include <filesystem>
+#include <vector>
 
 #include "core/source_loc.h"
 #include "geometry/mesh_import.h"
+#include "geometry/referenced_file.h"
 
 namespace flypath::geometry {
 
@@ -30,5 +32,11 @@ namespace flypath::geometry {
 // that does not exist, no face or no valid triangle; IoError when the file cannot be read.
 ImportedModel readObjFile(const std::filesystem::path& file, const SourceLoc& loc, bool byMaterial,
                           bool yUpToZUp = false);
+
+// The MTL files `file`'s mtllib statements name and the map_Kd textures in them, resolved as
+// readObjFile resolves them (against the OBJ file's folder), each once, only those that exist
+// (a missing one is readObjFile's error, or none). Reads the file without parsing its
+// geometry; nothing when it cannot be read.
+std::vector<ReferencedFile> objReferencedFiles(const std::filesystem::path& file);
 
 }  // namespace flypath::geometry

@@ -561,5 +561,88 @@ TEST_F(GltfRender, GltfObjectOfAnObjFileIsALocatedError) {
   EXPECT_TRUE(contents(work_).empty());
 }
 
+// Settings-safe resume covers the files a scene pulls in: a glTF's buffer and image, an OBJ's
+// MTL file and its map_Kd texture, a texture the scene's materials name. Each is in the
+// manifest, by its path from the scene's folder; editing any one makes --resume refuse,
+// naming it, and touches nothing; the file as it was resumes again.
+TEST_F(GltfRender, ResumeRefusesWhenAFileTheScenePullsInIsEdited) {
+  fs::create_directories(root_ / "maps");
+  writePng(root_ / "maps" / "checker.png", 64, 3, quadrantTexel);
+  const auto flat = [](unsigned char v) {
+    return [v](int, int) -> std::vector<unsigned char> { return {v, v, v}; };
+  };
+  writePng(root_ / "wood.png", 8, 3, flat(200));
+  writePng(root_ / "tile.png", 8, 3, flat(60));
+  const float white[4] = {1, 1, 1, 1};
+  writeGltfQuad(root_ / "quad.gltf", "maps/checker.png", white);
+  writeFile(root_ / "tri.obj",
+            "mtllib tri.mtl\nv -1 -1 -2\nv 1 -1 -2\nv 0 1 -2\nvt 0 0\nvt 1 0\nvt 0.5 1\n"
+            "usemtl wood\nf 1/1 2/2 3/3\n");
+  writeFile(root_ / "tri.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd wood.png\n");
+  writeFile(root_ / "scene.yaml", R"(render: {width: 16, height: 16, spp: 1, max_bounces: 1}
+environment: {color: [1, 1, 1]}
+materials:
+  tiled: {color: {texture: tile.png}}
+objects:
+  - {type: gltf, name: quad, file: quad.gltf, y_up_to_z_up: true}
+  - {type: mesh, file: tri.obj, y_up_to_z_up: true}
+  - {type: plane, point: [0, 3, 0], normal: [0, -1, 0], size: 10, material: tiled}
+)");
+  writeFile(root_ / "path.yaml", kFrontPath);
+  const fs::path folder = work_ / "frames";
+  const std::vector<std::string> frames = {"--frames", "0-1"};
+  ASSERT_EQ(render(folder, frames, "scene.yaml", "f_###.png").status, 0);
+  const std::string manifest = readFile(folder / ".flypath-manifest.json");
+  for (const char* input :
+       {"\"buffer quad.bin\"", "\"texture maps/checker.png\"", "\"material library tri.mtl\"",
+        "\"texture wood.png\"", "\"texture tile.png\""})
+    EXPECT_NE(manifest.find(input), std::string::npos) << input << " in\n" << manifest;
+
+  std::vector<std::string> resume = frames;
+  resume.push_back("--resume");
+  struct Edit {
+    fs::path file;
+    std::string name;  // as the refusal names it
+    std::function<void()> edit;
+  };
+  const std::vector<Edit> edits = {
+      {root_ / "quad.bin", "buffer quad.bin",
+       [&] {
+         // The quad's first vertex moved: a different mesh in the same buffer layout.
+         std::string bin = readFile(root_ / "quad.bin");
+         bin[0] ^= 0x01;
+         writeFile(root_ / "quad.bin", bin);
+       }},
+      {root_ / "maps" / "checker.png", "texture maps/checker.png",
+       [&] { writePng(root_ / "maps" / "checker.png", 64, 3, flat(10)); }},
+      {root_ / "tri.mtl", "material library tri.mtl",
+       [&] { writeFile(root_ / "tri.mtl", "newmtl wood\nKd 0.5 1 1\nmap_Kd wood.png\n"); }},
+      {root_ / "wood.png", "texture wood.png",
+       [&] { writePng(root_ / "wood.png", 8, 3, flat(90)); }},
+      {root_ / "tile.png", "texture tile.png",
+       [&] { writePng(root_ / "tile.png", 8, 3, flat(250)); }},
+  };
+  const std::map<std::string, std::string> before = contents(folder);
+  ASSERT_EQ(before.size(), 2u);
+  for (const Edit& e : edits) {
+    const std::string original = readFile(e.file);
+    e.edit();
+    ASSERT_NE(readFile(e.file), original) << e.name;
+    const RunResult refused = render(folder, resume, "scene.yaml", "f_###.png");
+    EXPECT_EQ(refused.status, 2) << e.name << "\n" << describe(refused);
+    const std::string expected = (folder / ".flypath-manifest.json").string() +
+                                 ": error: the frames in this folder were rendered with other "
+                                 "settings: the " +
+                                 e.name + "'s contents (fingerprint ";
+    EXPECT_EQ(refused.err.substr(0, expected.size()), expected) << refused.err;
+    EXPECT_EQ(lines(refused.err).size(), 1u) << refused.err;
+    EXPECT_TRUE(contents(folder) == before) << e.name;
+    EXPECT_EQ(readFile(folder / ".flypath-manifest.json"), manifest);
+    writeFile(e.file, original);
+    const RunResult resumed = render(folder, resume, "scene.yaml", "f_###.png");
+    EXPECT_EQ(resumed.status, 0) << e.name << "\n" << describe(resumed);
+  }
+}
+
 }  // namespace
 }  // namespace flypath::testing

@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -312,6 +314,44 @@ TEST(ModelImport, SpotObjWithMtlTexture) {
     EXPECT_GE(uv.y, -0.1);
     EXPECT_LE(uv.y, 1.1);
   }
+  fs::remove_all(folder);
+}
+
+// The files a mesh file pulls in, for the render manifest: an OBJ's MTL files and the map_Kd
+// textures in them (resolved against the OBJ's folder, as the reader does; missing ones and
+// duplicates left out), a glTF's external buffers and images (percent-decoded uris too; data
+// URIs are in the file), nothing for PLY or a glTF whose JSON does not parse.
+TEST(ModelImport, ReferencedFilesAreTheOnesTheReadersRead) {
+  const fs::path folder = fs::temp_directory_path() / "flypath_model_import_references";
+  fs::remove_all(folder);
+  fs::create_directories(folder / "lib");
+  for (const char* name : {"lib/a.mtl", "wood.png", "my texture.png", "quad.bin"})
+    std::ofstream(folder / name) << "x";
+  std::ofstream(folder / "lib" / "a.mtl")
+      << "newmtl a\nKd 1 1 1\nmap_Kd -s 2 2 1 wood.png\nnewmtl b\nmap_Kd wood.png\n";
+  std::ofstream(folder / "m.obj") << "v 0 0 0\n  mtllib lib/a.mtl missing.mtl\nmtllib lib/a.mtl\n"
+                                  << "vt 0 0\n# mtllib commented.mtl\nf 1 1 1\n";
+  std::vector<std::pair<std::string, fs::path>> got;
+  for (const ReferencedFile& f : meshFileReferences(folder / "m.obj"))
+    got.emplace_back(f.kind, f.file);
+  const std::vector<std::pair<std::string, fs::path>> obj = {
+      {"material library", folder / "lib/a.mtl"}, {"texture", folder / "wood.png"}};
+  EXPECT_EQ(got, obj);
+
+  std::ofstream(folder / "q.gltf") << R"({"asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 4, "uri": "quad.bin"}, {"byteLength": 4, "uri": "data:application/octet-stream;base64,AAAAAA=="}],
+    "images": [{"uri": "my%20texture.png"}, {"uri": "gone.png"}, {"bufferView": 0, "mimeType": "image/png"}]})";
+  got.clear();
+  for (const ReferencedFile& f : meshFileReferences(folder / "q.gltf"))
+    got.emplace_back(f.kind, f.file);
+  const std::vector<std::pair<std::string, fs::path>> gltf = {
+      {"buffer", folder / "quad.bin"}, {"texture", folder / "my texture.png"}};
+  EXPECT_EQ(got, gltf);
+
+  std::ofstream(folder / "broken.gltf") << R"({"buffers": [)";
+  EXPECT_TRUE(meshFileReferences(folder / "broken.gltf").empty());
+  std::ofstream(folder / "m.ply") << "ply\n";
+  EXPECT_TRUE(meshFileReferences(folder / "m.ply").empty());
   fs::remove_all(folder);
 }
 
