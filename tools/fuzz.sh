@@ -37,7 +37,9 @@ seed() {  # seed TARGET: copies the seed files of TARGET into its corpus
   case $1 in
     path_loader) cp "$root"/paths/*.yaml "$corpus"/ ;;
     scene_loader) cp "$root"/scenes/*.yaml "$corpus"/ ;;
-    mesh_obj) [ -d "$shared" ] && cp "$shared"/edge_cases/obj/*.obj "$shared"/cornell/*.obj "$corpus"/ ;;
+    mesh_obj)
+      cp "$root"/scenes/meshes/*.obj "$corpus"/
+      [ -d "$shared" ] && cp "$shared"/edge_cases/obj/*.obj "$shared"/cornell/*.obj "$corpus"/ ;;
     mesh_ply) [ -d "$shared" ] && cp "$shared"/edge_cases/ply/*.ply "$corpus"/ ;;
     sequence) cp "$root"/tests/fuzz/seeds/sequence/* "$corpus"/ ;;
   esac

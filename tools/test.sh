@@ -31,9 +31,22 @@ while [ $# -gt 0 ]; do
   shift
 done
 
+# Each step prints its wall time and CPU time (user + system of every process it ran), the
+# figures README's "Tests and benchmarks" gives for CI.
+clock_ticks=$(getconf CLK_TCK)
+children_cpu() { awk -v t="$clock_ticks" '{printf "%.0f", ($16 + $17) / t}' "/proc/$$/stat"; }
+step_start() { step_wall=$(date +%s) step_cpu=$(children_cpu); }
+step_end() {
+  echo "tools/test.sh: $1: $(($(date +%s) - step_wall)) s wall, $(($(children_cpu) - step_cpu)) s CPU" >&2
+}
+
+step_start
 "$root/tools/setup.sh" "$build_dir"
+step_end "setup and Release build"
 if [ $release -eq 1 ]; then
+  step_start
   ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+  step_end "Release suite"
 fi
 
 if [ -n "$sanitize" ]; then

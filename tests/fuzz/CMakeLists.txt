@@ -1,10 +1,12 @@
-# libFuzzer targets. Two builds use the same sources:
-# - FLYPATH_FUZZ (tools/fuzz.sh, clang, build-fuzz): every library instrumented with
-#   -fsanitize=fuzzer-no-link plus ASan and UBSan (top-level CMakeLists.txt); the targets
-#   link libFuzzer's main.
-# - the ordinary test build: each target linked with replay_main.cpp and registered with
-#   ctest as fuzz_replay_<target>, replaying the committed regression inputs
+# libFuzzer targets. The same sources make two kinds of executables:
+# - with FLYPATH_FUZZ (clang; tools/fuzz.sh builds them in build-fuzz): every library
+#   instrumented with -fsanitize=fuzzer-no-link plus ASan and UBSan (top-level
+#   CMakeLists.txt); fuzz_<target> links libFuzzer's main.
+# - with the tests (FLYPATH_BUILD_TESTS): each target linked with replay_main.cpp and
+#   registered with ctest as fuzz_replay_<target>, replaying the committed regression inputs
 #   (regressions/<target>/: every crash, hang or leak the fuzzer found) and the seed corpus.
+# A build with both (tools/test.sh --sanitize=quick, which CI runs) has both kinds: one clang
+# build whose instrumented libraries serve the fuzz targets and the sanitizer tests.
 set(FLYPATH_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 set(flypath_fuzz_targets path_loader scene_loader mesh_obj mesh_ply sequence)
 set(flypath_fuzz_source_path_loader fuzz_path_loader.cpp)
@@ -23,23 +25,25 @@ set(flypath_fuzz_source_sequence fuzz_sequence.cpp)
 set(flypath_fuzz_libs_sequence flypath_sequence)
 set(flypath_fuzz_seeds_sequence ${CMAKE_CURRENT_SOURCE_DIR}/seeds/sequence)
 
-if(FLYPATH_FUZZ)
-  set(prefix fuzz_)
-else()
-  set(prefix fuzz_replay_)
-endif()
 foreach(target ${flypath_fuzz_targets})
-  set(exe ${prefix}${target})
   if(FLYPATH_FUZZ)
-    add_executable(${exe} ${flypath_fuzz_source_${target}})
-    target_compile_options(${exe} PRIVATE -fsanitize=fuzzer)
-    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
-  else()
-    add_executable(${exe} ${flypath_fuzz_source_${target}} replay_main.cpp)
-    add_test(NAME ${exe}
-      COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target} ${flypath_fuzz_seeds_${target}})
+    add_executable(fuzz_${target} ${flypath_fuzz_source_${target}})
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${target} PRIVATE ${flypath_fuzz_libs_${target}} flypath_warnings)
   endif()
-  target_link_libraries(${exe} PRIVATE ${flypath_fuzz_libs_${target}} flypath_warnings)
+  if(FLYPATH_BUILD_TESTS)
+    add_executable(fuzz_replay_${target} ${flypath_fuzz_source_${target}} replay_main.cpp)
+    add_test(NAME fuzz_replay_${target}
+      COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}
+        ${flypath_fuzz_seeds_${target}})
+    target_link_libraries(fuzz_replay_${target} PRIVATE ${flypath_fuzz_libs_${target}}
+      flypath_warnings)
+  endif()
 endforeach()
-target_compile_definitions(${prefix}mesh_obj PRIVATE FLYPATH_FUZZ_MESH_EXTENSION=".obj")
-target_compile_definitions(${prefix}mesh_ply PRIVATE FLYPATH_FUZZ_MESH_EXTENSION=".ply")
+foreach(prefix fuzz_ fuzz_replay_)
+  if(TARGET ${prefix}mesh_obj)
+    target_compile_definitions(${prefix}mesh_obj PRIVATE FLYPATH_FUZZ_MESH_EXTENSION=".obj")
+    target_compile_definitions(${prefix}mesh_ply PRIVATE FLYPATH_FUZZ_MESH_EXTENSION=".ply")
+  endif()
+endforeach()
