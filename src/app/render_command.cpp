@@ -25,6 +25,7 @@
 #include "image/async_image_writer.h"
 #include "image/image_format.h"
 #include "image/image_reader.h"
+#include "image/oiio_module.h"
 #include "image/video_writer.h"
 #include "parse/path_loader.h"
 #include "parse/scene_loader.h"
@@ -374,6 +375,12 @@ void runRender(RenderCommandOptions options) {
     }
   }
 
+  // Every refusal is behind us and frames will be written: OpenImageIO (image/oiio_module.h)
+  // loads on a background thread while the scene is read, tessellated and put in its BVH,
+  // instead of before the first frame's file (about 0.3 s of CPU; a video alone needs it
+  // only for the scene's textures, which load it themselves).
+  std::optional<image::OiioModulePreload> oiioPreload;
+  if (writeFrames) oiioPreload.emplace();
   prepareOutputFolders(
       videoAndFrameFiles(video ? options.output : std::string(),
                          writeFrames ? frameFileNames(pattern, todo) : std::vector<std::string>{}),
@@ -391,8 +398,12 @@ void runRender(RenderCommandOptions options) {
   // Embree's buffers hold the triangles now: the scene's copy would only double the memory.
   scene::releaseMeshes(scene);
   const double readySeconds = std::chrono::duration<double>(Clock::now() - start).count();
-  // Written once the scene built: a scene that fails to build leaves the folder untouched.
-  if (writeFrames) writeManifest(folder, manifest, !changes.empty());
+  // Written once the scene built: a scene that fails to build leaves the folder untouched, and
+  // so does a flypath whose OpenImageIO module is missing (waiting for the preload here).
+  if (writeFrames) {
+    image::oiioModule();
+    writeManifest(folder, manifest, !changes.empty());
+  }
   const render::ResolvedSettings& settings = renderer.settings();
   if (!options.quiet) {
     const render::RenderStats stats = renderer.stats();

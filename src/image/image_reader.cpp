@@ -7,11 +7,10 @@
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
-#include <memory>
 #include <system_error>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
+#include "image/oiio_module.h"
 
 namespace flypath::image {
 
@@ -114,29 +113,12 @@ bool isCompleteImage(const std::string& path, int width, int height, int channel
   std::error_code code;
   if (!std::filesystem::is_regular_file(path, code)) return false;
 
-  // The reader of the file's extension only: ImageInput::open() falls back to every other
-  // reader on a file its own rejects, and would accept, say, a .png that is really a TIFF.
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(path);
-  OIIO::ImageSpec opened;
-  if (!in || !in->open(path, opened)) {
-    if (in) in->geterror();
-    OIIO::geterror();  // clear it: this thread's next OIIO error must not carry this one
-    return false;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  bool complete = spec.width == width && spec.height == height &&
-                  (channels == 0 || spec.nchannels == channels) && spec.nchannels > 0;
-  if (complete) {
-    // Every pixel decodes: a file cut in its pixel data fails here, in every format.
-    std::vector<float> pixels(static_cast<std::size_t>(spec.width) *
-                              static_cast<std::size_t>(spec.height) *
-                              static_cast<std::size_t>(spec.nchannels));
-    complete = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
-    if (!complete) in->geterror();  // clear it (only then: asking creates an entry)
-  }
-  const std::string format = in->format_name();
-  in->close();
-  return complete && structureIsComplete(format, readWholeFile(path));
+  // The pixels through OpenImageIO (the module's decodesWhole: the reader of the file's
+  // extension only, every pixel decoded), then what they cannot show.
+  OiioText format;
+  const bool complete =
+      oiioModule().decodesWhole(path.c_str(), width, height, channels, format.sink()) != 0;
+  return complete && structureIsComplete(format.text(), readWholeFile(path));
 }
 
 }  // namespace flypath::image

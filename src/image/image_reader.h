@@ -11,7 +11,8 @@ namespace flypath::image {
 // the format says (PNG's IEND chunk, JPEG's end-of-image marker, every TIFF directory, tag
 // value and strip inside the file; libpng, libjpeg and libtiff read files cut there without
 // an error). False for a missing, truncated, corrupt or differently sized file, never an
-// exception: the caller renders the frame again.
+// exception for the file (the caller renders the frame again); IoError only when OpenImageIO
+// itself cannot be loaded (image/oiio_module.h).
 bool isCompleteImage(const std::string& path, int width, int height, int channels = 0);
 
 }  // namespace flypath::image

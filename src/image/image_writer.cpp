@@ -7,21 +7,19 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <fcntl.h>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <numbers>
 #include <unistd.h>
 #include <vector>
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "image/half_pixels.h"
 #include "image/image_format.h"
+#include "image/oiio_module.h"
 
 namespace flypath::image {
 
@@ -31,12 +29,6 @@ namespace fs = std::filesystem;
 
 [[noreturn]] void throwWriteError(const std::string& path, const std::string& reason) {
   throw IoError(SourceLoc{path, 0, 0}, "cannot write the file: " + reason);
-}
-
-// OpenImageIO's message, or a generic one if it left none.
-std::string oiioMessage(std::string message) {
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-  return message.empty() ? std::string("OpenImageIO reported no reason") : message;
 }
 
 // A clearer message for the common mistake than open()'s "No such file or directory".
@@ -81,68 +73,50 @@ void writeFileAtomically(const std::string& path, const unsigned char* bytes, si
   }
 }
 
-// The encoder's output in memory: OpenImageIO's IOVecOutput zero-fills its std::vector as it
-// grows and copies it byte by byte (a tenth of a piz-compressed frame's encoding); this one
-// copies each write once into a buffer that doubles, uninitialized, from a first guess.
-class MemoryOutput final : public OIIO::Filesystem::IOProxy {
+// The header's attributes, in the order they are set (OpenImageIO's ImageSpec::attribute;
+// a name set again keeps its first place), with the strings they point to.
+class Attributes {
  public:
-  explicit MemoryOutput(size_t initialCapacity)
-      : IOProxy("", Write),
-        capacity_(std::max<size_t>(initialCapacity, 4096)),
-        bytes_(std::make_unique_for_overwrite<unsigned char[]>(capacity_)) {}
-  const char* proxytype() const override { return "flypath-memory"; }
-  size_t write(const void* buf, size_t size) override {
-    const size_t written = pwrite(buf, size, m_pos);
-    m_pos += static_cast<int64_t>(written);
-    return written;
+  void attribute(const char* name, int value) {
+    add(name, FLYPATH_OIIO_ATTRIBUTE_INT).intValue = value;
   }
-  size_t pwrite(const void* buf, size_t size, int64_t offset) override {
-    if (offset < 0) return 0;
-    std::lock_guard<std::mutex> lock(mutex_);
-    const size_t end = static_cast<size_t>(offset) + size;
-    if (end > capacity_) {
-      size_t capacity = capacity_;
-      while (capacity < end) capacity *= 2;
-      auto grown = std::make_unique_for_overwrite<unsigned char[]>(capacity);
-      std::memcpy(grown.get(), bytes_.get(), size_);
-      bytes_ = std::move(grown);
-      capacity_ = capacity;
-    }
-    // A seek past the end (OpenEXR does not, but IOProxy allows it) leaves zeros between.
-    if (static_cast<size_t>(offset) > size_)
-      std::memset(bytes_.get() + size_, 0, static_cast<size_t>(offset) - size_);
-    std::memcpy(bytes_.get() + offset, buf, size);
-    size_ = std::max(size_, end);
-    return size;
+  void attribute(const char* name, double value) {
+    add(name, FLYPATH_OIIO_ATTRIBUTE_DOUBLE).doubleValue = value;
   }
-  size_t size() const override { return size_; }
-  const unsigned char* data() const { return bytes_.get(); }
+  void attribute(const char* name, std::string value) {
+    strings_.push_back(std::move(value));
+    add(name, FLYPATH_OIIO_ATTRIBUTE_STRING).stringValue = strings_.back().c_str();
+  }
+  void attribute(const char* name, const char* value) { attribute(name, std::string(value)); }
+  void matrix(const char* name, const glm::dmat4& m) {
+    // glm's column-major storage is the row-major storage of Imath's row-vector matrix.
+    FlypathOiioAttribute& added = add(name, FLYPATH_OIIO_ATTRIBUTE_MATRIX44);
+    for (int column = 0; column < 4; ++column)
+      for (int row = 0; row < 4; ++row)
+        added.matrix[4 * column + row] = static_cast<float>(m[column][row]);
+  }
+  const std::vector<FlypathOiioAttribute>& list() const { return list_; }
 
  private:
-  size_t capacity_;
-  size_t size_ = 0;
-  std::unique_ptr<unsigned char[]> bytes_;
-  std::mutex mutex_;
+  FlypathOiioAttribute& add(const char* name, int kind) {
+    FlypathOiioAttribute attribute{};
+    attribute.name = name;
+    attribute.kind = kind;
+    return list_.emplace_back(attribute);
+  }
+  std::vector<FlypathOiioAttribute> list_;
+  std::deque<std::string> strings_;  // stable addresses
 };
 
-void setCameraMatrix(OIIO::ImageSpec& spec, const char* name, const glm::dmat4& m) {
-  // glm's column-major storage is the row-major storage of Imath's row-vector matrix.
-  float values[16];
-  for (int column = 0; column < 4; ++column)
-    for (int row = 0; row < 4; ++row) values[4 * column + row] = static_cast<float>(m[column][row]);
-  spec.attribute(name, OIIO::TypeMatrix44, values);
-}
-
-void setMetadata(OIIO::ImageSpec& spec, const FloatImage& film, const FrameMetadata& metadata,
+void setMetadata(Attributes& spec, const FloatImage& film, const FrameMetadata& metadata,
                  ImageFormat format) {
   const double aspect = static_cast<double>(film.width) / static_cast<double>(film.height);
-  setCameraMatrix(spec, "worldtocamera", exrCameraFromWorld(metadata.worldFromCamera));
-  setCameraMatrix(spec, "worldtoscreen",
-                  screenFromWorld(metadata.worldFromCamera, metadata.fovYDegrees, aspect));
-  setCameraMatrix(spec, "worldtoNDC",
-                  ndcFromWorld(metadata.worldFromCamera, metadata.fovYDegrees, aspect));
+  spec.matrix("worldtocamera", exrCameraFromWorld(metadata.worldFromCamera));
+  spec.matrix("worldtoscreen",
+              screenFromWorld(metadata.worldFromCamera, metadata.fovYDegrees, aspect));
+  spec.matrix("worldtoNDC", ndcFromWorld(metadata.worldFromCamera, metadata.fovYDegrees, aspect));
   spec.attribute("flypath:frame", metadata.frame);
-  spec.attribute("flypath:time", OIIO::TypeDesc::DOUBLE, &metadata.timeSeconds);
+  spec.attribute("flypath:time", metadata.timeSeconds);
   spec.attribute("flypath:spp", metadata.samplesPerPixel);
   spec.attribute("flypath:seed", std::to_string(metadata.seed));
   spec.attribute("flypath:version", metadata.version);
@@ -153,7 +127,7 @@ void setMetadata(OIIO::ImageSpec& spec, const FloatImage& film, const FrameMetad
     std::snprintf(stops, sizeof stops, "%.17g", metadata.exposureStops);
     spec.attribute("flypath:exposure", std::string(stops));
   } else {
-    spec.attribute("flypath:exposure", OIIO::TypeDesc::DOUBLE, &metadata.exposureStops);
+    spec.attribute("flypath:exposure", metadata.exposureStops);
   }
   spec.attribute("Software", "flypath " + metadata.version);
   // OpenEXR stamps a capture date (capDate) on every file unless one is given, which would
@@ -262,13 +236,12 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
   const int colourChannels = colour ? (alpha ? 4 : 3) : 0;
   const int extraChannels = static_cast<int>(film.extraNames.size());
   const int channels = colourChannels + extraChannels;
-  OIIO::TypeDesc fileType = OIIO::TypeDesc::UINT8;
+  int fileType = FLYPATH_OIIO_UINT8;
   DisplayImage display;
   std::vector<std::uint16_t> halves;  // RGBA, 4 per pixel like the film
   if (format == ImageFormat::Exr) {
-    fileType =
-        options.exrPixelType == ExrPixelType::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
-    if (fileType == OIIO::TypeDesc::HALF && colour && extraChannels == 0) {
+    fileType = options.exrPixelType == ExrPixelType::Half ? FLYPATH_OIIO_HALF : FLYPATH_OIIO_FLOAT;
+    if (fileType == FLYPATH_OIIO_HALF && colour && extraChannels == 0) {
       halves.resize(film.pixels.size());
       floatsToHalves(film.pixels.data(), halves.data(), film.pixels.size());
     }
@@ -276,20 +249,29 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
     display = toneMapImage(film, options.toneMap, alpha);
   }
 
-  OIIO::ImageSpec spec(film.width, film.height, channels, fileType);
+  FlypathOiioEncodeRequest request{};
+  request.format = imageFormatName(format);
+  request.path = path.c_str();
+  request.width = film.width;
+  request.height = film.height;
+  request.channels = channels;
+  request.fileType = fileType;
   // With extra channels: their names and formats after the colour's, and the pixels
   // interleaved as the file has them.
+  std::vector<const char*> channelNames;
+  std::vector<int> channelTypes;
   std::vector<float> interleaved;
   if (extraChannels > 0) {
     static const char* const kColourNames[] = {"R", "G", "B", "A"};
-    spec.channelnames.assign(kColourNames, kColourNames + colourChannels);
-    spec.channelnames.insert(spec.channelnames.end(), film.extraNames.begin(),
-                             film.extraNames.end());
-    spec.channelformats.assign(static_cast<size_t>(colourChannels), fileType);
-    spec.channelformats.resize(static_cast<size_t>(channels), OIIO::TypeDesc::FLOAT);
-    spec.alpha_channel = colourChannels == 4 ? 3 : -1;
+    channelNames.assign(kColourNames, kColourNames + colourChannels);
+    for (const std::string& name : film.extraNames) channelNames.push_back(name.c_str());
+    channelTypes.assign(static_cast<size_t>(colourChannels), fileType);
+    channelTypes.resize(static_cast<size_t>(channels), FLYPATH_OIIO_FLOAT);
+    request.channelNames = channelNames.data();
+    request.channelTypes = channelTypes.data();
+    request.alphaChannel = colourChannels == 4 ? 3 : -1;
     const auto z = std::find(film.extraNames.begin(), film.extraNames.end(), "Z");
-    spec.z_channel =
+    request.zChannel =
         z == film.extraNames.end() ? -1 : colourChannels + int(z - film.extraNames.begin());
     interleaved.resize(pixelCount * static_cast<size_t>(channels));
     for (size_t p = 0; p < pixelCount; ++p) {
@@ -299,6 +281,7 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
         out[colourChannels + c] = film.extraValues[p * static_cast<size_t>(extraChannels) + c];
     }
   }
+  Attributes spec;
   setMetadata(spec, film, metadata, format);
   switch (format) {
     case ImageFormat::Exr:
@@ -332,33 +315,36 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
   // half way, and the file I/O below checks every call. The buffer starts with room for the
   // file uncompressed (and its header), so that it is not copied as it grows; only the pages
   // written are ever touched.
-  MemoryOutput memory(pixelCount * static_cast<size_t>(channels) *
-                          (format == ImageFormat::Exr ? fileType.size() : 1) +
-                      (64u << 10));
-  {
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(imageFormatName(format));
-    if (!out)
-      throw IoError(loc, "cannot encode the image: OpenImageIO has no " +
-                             std::string(imageFormatName(format)) +
-                             " writer: " + oiioMessage(OIIO::geterror()));
-    if (!out->set_ioproxy(&memory))
-      throw IoError(loc, "cannot encode the image: " + oiioMessage(out->geterror()));
-    bool encodedWhole = out->open(path, spec);
-    if (encodedWhole)
-      encodedWhole =
-          extraChannels > 0 ? out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data())
-          : !halves.empty()
-              ? out->write_image(OIIO::TypeDesc::HALF, halves.data(),
-                                 FloatImage::kChannels * sizeof(std::uint16_t))  // RGB of RGBA
-          : format == ImageFormat::Exr
-              ? out->write_image(OIIO::TypeDesc::FLOAT, film.pixels.data(),
-                                 FloatImage::kChannels * sizeof(float))  // RGB of RGBA if no alpha
-              : out->write_image(OIIO::TypeDesc::UINT8, display.pixels.data());
-    encodedWhole = out->close() && encodedWhole;
-    const std::string message = out->geterror();
-    if (!encodedWhole) throw IoError(loc, "cannot encode the image: " + oiioMessage(message));
+  request.initialCapacity = pixelCount * static_cast<size_t>(channels) *
+                                (format != ImageFormat::Exr      ? 1
+                                 : fileType == FLYPATH_OIIO_HALF ? sizeof(std::uint16_t)
+                                                                 : sizeof(float)) +
+                            (64u << 10);
+  request.attributes = spec.list().data();
+  request.attributeCount = spec.list().size();
+  if (extraChannels > 0) {
+    request.pixelType = FLYPATH_OIIO_FLOAT;
+    request.pixels = interleaved.data();
+  } else if (!halves.empty()) {
+    request.pixelType = FLYPATH_OIIO_HALF;
+    request.pixels = halves.data();
+    request.xstride = FloatImage::kChannels * sizeof(std::uint16_t);  // RGB of RGBA
+  } else if (format == ImageFormat::Exr) {
+    request.pixelType = FLYPATH_OIIO_FLOAT;
+    request.pixels = film.pixels.data();
+    request.xstride = FloatImage::kChannels * sizeof(float);  // RGB of RGBA if no alpha
+  } else {
+    request.pixelType = FLYPATH_OIIO_UINT8;
+    request.pixels = display.pixels.data();
   }
-  writeFileAtomically(path, memory.data(), memory.size());
+  const FlypathOiioModule& oiio = oiioModule();
+  FlypathOiioBytes* encoded = nullptr;
+  OiioText message;
+  if (oiio.encode(&request, &encoded, message.sink()) != FLYPATH_OIIO_OK)
+    throw IoError(loc, message.text());
+  const std::unique_ptr<FlypathOiioBytes, void (*)(FlypathOiioBytes*)> bytes(encoded,
+                                                                             oiio.bytesFree);
+  writeFileAtomically(path, oiio.bytesData(encoded), oiio.bytesSize(encoded));
 }
 
 }  // namespace flypath::image

@@ -2,42 +2,47 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <memory>
-
-#include <OpenImageIO/imageio.h>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "image/oiio_module.h"
 
 namespace flypath::image {
 
 RadianceImage readRadianceImage(const std::string& path, const SourceLoc& where,
                                 const std::string& what) {
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
-  if (!in) {
-    std::string message = OIIO::geterror();
-    throw Error(where, what + " '" + path + "' cannot be read as an image" +
-                           (message.empty() ? std::string() : ": " + message));
-  }
-  const OIIO::ImageSpec& spec = in->spec();
+  struct Pixels {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> values;
+  } pixels;
+  FlypathOiioFloatSink sink{
+      &pixels, [](void* context, int width, int height, int channels) -> float* {
+        try {
+          Pixels& to = *static_cast<Pixels*>(context);
+          to.width = width;
+          to.height = height;
+          to.channels = channels;
+          to.values.resize(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+          return to.values.data();
+        } catch (...) {
+          return nullptr;
+        }
+      }};
+  OiioText message;
+  const int status = oiioModule().readFloats(path.c_str(), &sink, message.sink());
+  if (status == FLYPATH_OIIO_ENVIRONMENT)
+    throw IoError(where, what + " '" + path + "' " + message.text());
+  if (status != FLYPATH_OIIO_OK) throw Error(where, what + " '" + path + "' " + message.text());
   RadianceImage image;
-  image.width = spec.width;
-  image.height = spec.height;
-  const int channels = spec.nchannels;
-  if (image.width < 1 || image.height < 1 || channels < 1)
-    throw Error(where, what + " '" + path + "' has no pixels");
-  std::vector<float> pixels(std::size_t(image.width) * std::size_t(image.height) *
-                            std::size_t(channels));
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    const std::string message = in->geterror();
-    throw Error(where, what + " '" + path + "' cannot be decoded: " + message);
-  }
-  in->close();
+  image.width = pixels.width;
+  image.height = pixels.height;
+  const int channels = pixels.channels;
   const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
   image.rgb.resize(3 * count);
   for (std::size_t i = 0; i < count; ++i)
     for (int c = 0; c < 3; ++c)
-      image.rgb[3 * i + c] = pixels[i * channels + (channels >= 3 ? c : 0)];
+      image.rgb[3 * i + c] = pixels.values[i * channels + (channels >= 3 ? c : 0)];
   return image;
 }
 
@@ -57,15 +62,12 @@ void writeRadianceImage(const std::string& path, const RadianceImage& image) {
     }
   } cleanup{temporary};
   // The temporary name ends in .tmp-...: the writer is chosen by the target's extension.
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(extension.substr(1));
-  if (!out) throw IoError(SourceLoc{path, 0, 0}, "no writer for " + extension);
-  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
-  if (extension == ".exr") spec.attribute("compression", "zip");
-  if (!out->open(temporary, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data()) ||
-      !out->close()) {
-    const std::string message = out->geterror();
-    throw IoError(SourceLoc{path, 0, 0}, "cannot write the file: " + message);
-  }
+  OiioText message;
+  if (oiioModule().writeFloatRgb(extension.substr(1).c_str(), temporary.c_str(), image.width,
+                                 image.height, image.rgb.data(),
+                                 extension == ".exr" ? "zip" : nullptr,
+                                 message.sink()) != FLYPATH_OIIO_OK)
+    throw IoError(SourceLoc{path, 0, 0}, message.text());
   renameReplacing(temporary, path);
   cleanup.keep = true;
 }

@@ -5,9 +5,8 @@
 #include <mutex>
 #include <vector>
 
-#include <OpenImageIO/texture.h>
-
 #include "core/error.h"
+#include "image/oiio_module.h"
 
 namespace flypath::image {
 
@@ -19,29 +18,26 @@ float srgbToLinear(float encoded) {
 struct TextureCache::Impl {
   struct Texture {
     std::string path;
-    OIIO::TextureSystem::TextureHandle* handle = nullptr;
+    FlypathOiioTexture* handle = nullptr;
     int channels = 3;
     bool srgb = false;
     bool linear = false;  // as asked for by open()
   };
-  OIIO::TextureSystem* system = nullptr;
+  float maxMemoryMB = 512.0f;
+  // The module and its TextureSystem, made by the first open(): a renderer of a scene without
+  // textures never loads OpenImageIO.
+  const FlypathOiioModule* oiio = nullptr;
+  FlypathOiioTextures* system = nullptr;
   std::vector<Texture> textures;
-  std::mutex mutex;  // open() only; lookups are OIIO's business
+  mutable std::mutex mutex;  // open() and stats(); lookups are OIIO's business
 };
 
 TextureCache::TextureCache(int maxMemoryMB) : impl_(std::make_unique<Impl>()) {
-  impl_->system = OIIO::TextureSystem::create(/*shared=*/false);
-  impl_->system->attribute("automip", 1);  // MIP-map untiled, unmipped files in memory
-  impl_->system->attribute("autotile", 64);
-  impl_->system->attribute("accept_untiled", 1);
-  impl_->system->attribute("max_memory_MB", float(maxMemoryMB));
-  // Colour as the file stores it, not multiplied by alpha: glTF's base colour and alpha are
-  // separate (a cut-out's colour is its colour), and OIIO would premultiply PNG and TIFF.
-  impl_->system->attribute("unassociatedalpha", 1);
+  impl_->maxMemoryMB = float(maxMemoryMB);
 }
 
 TextureCache::~TextureCache() {
-  OIIO::TextureSystem::destroy(impl_->system);
+  if (impl_->system) impl_->oiio->texturesDestroy(impl_->system);
 }
 
 int TextureCache::open(const std::string& path, const SourceLoc& where, const std::string& what,
@@ -52,20 +48,27 @@ int TextureCache::open(const std::string& path, const SourceLoc& where, const st
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(where, what + " '" + path + "' does not exist");
+  if (!impl_->system) {
+    const FlypathOiioModule& oiio = oiioModule();
+    impl_->system = oiio.texturesCreate(impl_->maxMemoryMB);
+    if (!impl_->system)
+      throw IoError(where,
+                    "OpenImageIO cannot make a texture system for " + what + " '" + path + "'");
+    impl_->oiio = &oiio;
+  }
   Impl::Texture texture;
   texture.path = path;
-  const OIIO::ustring name(path);
-  texture.handle = impl_->system->get_texture_handle(name);
-  const OIIO::ImageSpec* spec =
-      texture.handle ? impl_->system->imagespec(texture.handle, nullptr) : nullptr;
-  if (!spec) {
-    const std::string message = impl_->system->geterror();
+  int isFloat = 0;
+  OiioText message;
+  const int status = impl_->oiio->textureOpen(impl_->system, path.c_str(), &texture.handle,
+                                              &texture.channels, &isFloat, message.sink());
+  if (status == FLYPATH_OIIO_ENVIRONMENT)
+    throw IoError(where, what + " '" + path + "' cannot be read: " + message.text());
+  if (status != FLYPATH_OIIO_OK)
     throw Error(where, what + " '" + path + "' cannot be read as an image" +
-                           (message.empty() ? std::string() : ": " + message));
-  }
-  texture.channels = spec->nchannels;
+                           (message.text().empty() ? std::string() : ": " + message.text()));
   texture.linear = linear;
-  texture.srgb = !linear && !spec->format.is_floating_point();
+  texture.srgb = !linear && !isFloat;
   impl_->textures.push_back(texture);
   return int(impl_->textures.size() - 1);
 }
@@ -73,17 +76,9 @@ int TextureCache::open(const std::string& path, const SourceLoc& where, const st
 void TextureCache::lookup(int index, float s, float t, float ds, float dt, float rgb[3],
                           float* alpha) const {
   const Impl::Texture& texture = impl_->textures[std::size_t(index)];
-  OIIO::TextureOpt options;
-  options.swrap = OIIO::TextureOpt::WrapPeriodic;
-  options.twrap = OIIO::TextureOpt::WrapPeriodic;
-  // Bilinear within a MIP level (OIIO's default bicubic is not exact at texel centres), and
-  // trilinear between levels.
-  options.interpmode = OIIO::TextureOpt::InterpBilinear;
-  options.mipmode = OIIO::TextureOpt::MipModeTrilinear;
   float value[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   const int channels = texture.channels >= 4 ? 4 : (texture.channels >= 3 ? 3 : 1);
-  impl_->system->texture(texture.handle, nullptr, options, s, t, ds, 0.0f, 0.0f, dt, channels,
-                         value);
+  impl_->oiio->textureLookup(impl_->system, texture.handle, channels, s, t, ds, dt, value);
   if (channels == 1) value[1] = value[2] = value[0];
   for (int c = 0; c < 3; ++c) rgb[c] = texture.srgb ? srgbToLinear(value[c]) : value[c];
   if (alpha) *alpha = channels == 4 ? value[3] : 1.0f;
@@ -91,18 +86,18 @@ void TextureCache::lookup(int index, float s, float t, float ds, float dt, float
 
 TextureCache::Stats TextureCache::stats() const {
   Stats stats;
-  long long calls = 0, memory = 0;
-  int created = 0;
-  impl_->system->getattribute("stat:find_tile_calls", OIIO::TypeDesc::INT64, &calls);
-  impl_->system->getattribute("stat:tiles_created", created);
-  impl_->system->getattribute("stat:cache_memory_used", OIIO::TypeDesc::INT64, &memory);
-  stats.lookups = std::uint64_t(calls);
-  stats.tilesCreated = std::uint64_t(created);
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->system) return stats;
+  std::uint64_t lookups = 0, created = 0, memory = 0;
+  impl_->oiio->textureStats(impl_->system, &lookups, &created, &memory);
+  stats.lookups = lookups;
+  stats.tilesCreated = created;
   stats.memoryBytes = std::size_t(memory);
   return stats;
 }
 
 int TextureCache::textureCount() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
   return int(impl_->textures.size());
 }
 

@@ -25,7 +25,8 @@ float srgbToLinear(float encoded);
 
 class TextureCache {
  public:
-  // A private TextureSystem (not OIIO's process-wide one), caching at most `maxMemoryMB`.
+  // A private TextureSystem (not OIIO's process-wide one), caching at most `maxMemoryMB`,
+  // made by the first open(): until then OpenImageIO is not loaded (image/oiio_module.h).
   explicit TextureCache(int maxMemoryMB = 512);
   ~TextureCache();
   TextureCache(const TextureCache&) = delete;
@@ -33,9 +34,9 @@ class TextureCache {
 
   // Opens `path` (any format OpenImageIO reads) as texture number N (returned; the same file
   // twice gives the same number). Throws Error at `where`, naming `what`, when it does not
-  // exist or cannot be read as an image. `linear`: the file holds data, not colour (normal
-  // and metallic-roughness maps), so 8- and 16-bit values are returned as they are, not
-  // decoded from sRGB.
+  // exist or cannot be read as an image, and IoError when OpenImageIO cannot be loaded. `linear`:
+  // the file holds data, not colour (normal and metallic-roughness maps), so 8- and 16-bit values
+  // are returned as they are, not decoded from sRGB.
   int open(const std::string& path, const SourceLoc& where, const std::string& what,
            bool linear = false);
 

@@ -5,7 +5,6 @@
 
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
@@ -167,10 +166,20 @@ TEST_F(OutputFolder, ASingleFrameMayBeWrittenToANameWithoutANumber) {
   ASSERT_EQ(r.status, 0) << describe(r);
   EXPECT_EQ(tree(work_),
             (std::set<std::string>{"stills", "stills/.flypath-manifest.json", "stills/still.png"}));
-  auto in = OIIO::ImageInput::open((work_ / "stills" / "still.png").string());
-  ASSERT_TRUE(in) << OIIO::geterror();
-  EXPECT_EQ(in->spec().width, 32);
-  EXPECT_EQ(in->spec().height, 18);
+  // A PNG of the scene's size: its signature, then the IHDR chunk's width and height (big
+  // endian; PNG 1.2, 11.2.2). The pixels are compared with a numbered frame's below.
+  const std::string png = readFile(work_ / "stills" / "still.png");
+  ASSERT_GE(png.size(), 24u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  const auto bigEndian = [&](size_t at) {
+    return (unsigned(static_cast<unsigned char>(png[at])) << 24) |
+           (unsigned(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(png[at + 2])) << 8) |
+           unsigned(static_cast<unsigned char>(png[at + 3]));
+  };
+  EXPECT_EQ(bigEndian(16), 32u);
+  EXPECT_EQ(bigEndian(20), 18u);
 
   // It is frame 4 exactly as a numbered sequence writes it (every frame's camera differs).
   ASSERT_EQ(run({"render", (root_ / "scene.yaml").string(), (root_ / "path.yaml").string(),

@@ -1,7 +1,9 @@
 if(FLYPATH_BUILD_TESTS)
-  # The tests read pictures back independently of the module: PNG through OpenImageIO
-  # (PkgConfig::OpenImageIO, from src/image), SVG through expat (well-formed XML).
+  # The tests read pictures back independently of the module: PNG through libpng (not
+  # OpenImageIO, whose loading would cost every test process ~0.3 s), SVG through expat
+  # (well-formed XML).
   find_package(EXPAT REQUIRED)
+  find_package(PNG REQUIRED)
   flypath_add_test(plot_test
     SOURCES
       colormap_test.cpp
@@ -12,7 +14,7 @@ if(FLYPATH_BUILD_TESTS)
       plot_layout_test.cpp
       plot_samples_test.cpp
       projection_test.cpp
-    LIBS flypath_plot PkgConfig::OpenImageIO EXPAT::EXPAT flypath_glm)
+    LIBS flypath_plot PNG::PNG EXPAT::EXPAT flypath_glm)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
   flypath_add_benchmark(plot_benchmark

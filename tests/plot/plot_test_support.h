@@ -1,16 +1,17 @@
 #pragma once
 
 // Shared pieces of the plot tests: small known paths built in code, a temporary folder, and
-// pictures read back through OpenImageIO.
+// pictures read back through libpng (the reference PNG decoder, which OpenImageIO's PNG reader
+// uses too, without loading OpenImageIO's ~260 libraries into every test process).
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <png.h>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
@@ -79,23 +80,28 @@ struct Picture {
   }
 };
 
-// The picture at `path` as 8-bit values, through OpenImageIO; empty (width 0) if unreadable.
+// The PNG picture at `path` as its 8-bit values, with the file's channels (grey, grey + alpha,
+// RGB or RGBA; a palette expanded), through libpng's simplified API; empty (width 0) if
+// unreadable.
 inline Picture readPicture(const std::string& path) {
   Picture picture;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    ADD_FAILURE() << "cannot open " << path << ": " << OIIO::geterror();
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    ADD_FAILURE() << "cannot open " << path << ": " << image.message;
     return picture;
   }
-  const OIIO::ImageSpec& spec = in->spec();
-  picture.width = spec.width;
-  picture.height = spec.height;
-  picture.channels = spec.nchannels;
-  picture.pixels.resize(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, picture.pixels.data())) {
-    ADD_FAILURE() << "cannot read " << path << ": " << in->geterror();
+  // 8-bit values as stored (no linear conversion, no colour map), the file's channels.
+  image.format &= PNG_FORMAT_FLAG_ALPHA | PNG_FORMAT_FLAG_COLOR;
+  picture.width = static_cast<int>(image.width);
+  picture.height = static_cast<int>(image.height);
+  picture.channels = static_cast<int>(PNG_IMAGE_SAMPLE_CHANNELS(image.format));
+  picture.pixels.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, picture.pixels.data(), 0, nullptr)) {
+    ADD_FAILURE() << "cannot read " << path << ": " << image.message;
     picture.width = 0;
   }
+  png_image_free(&image);
   return picture;
 }
 
