@@ -32,11 +32,12 @@ LoadedModule failure(const std::string& path, const std::string& reason) {
   return loaded;
 }
 
-// dlopen with every symbol bound now (a module that cannot be bound fails here, not in the
-// middle of a frame) and kept to itself (RTLD_LOCAL); never closed, as OpenImageIO's threads
-// and static objects live until the process ends.
+// dlopen, kept to itself (RTLD_LOCAL) and never closed, as OpenImageIO's threads and static
+// objects live until the process ends. Lazily bound (RTLD_LAZY), like the libraries a program
+// links: RTLD_NOW would bind every symbol of the ~260 libraries OpenImageIO pulls in at once,
+// which costs about 0.1 s more CPU; the module itself is linked with --no-undefined.
 LoadedModule open(const std::string& path) {
-  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = ::dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
   if (!handle) {
     const char* reason = ::dlerror();
     return failure(path, reason ? reason : "dlopen failed");
