@@ -14,9 +14,25 @@
 #include "parse/scene_loader.h"
 #include "plot/path_plot.h"
 #include "plot/plot_format.h"
+#include "scene/scene_builder.h"
 #include "viewer/html_view.h"
 
 namespace flypath::app {
+
+namespace {
+
+// The scene as the plots and the browser view draw it: its geometry and materials. An
+// environment map's pixels are not read (they are never drawn), so plotting a scene with a sky
+// neither decodes it nor loads OpenImageIO (image/oiio_module.h); the loader has checked that
+// the file exists.
+scene::Scene plotScene(const std::string& file) {
+  scene::SceneDescription description = parse::loadSceneDescription(file);
+  if (description.environment.kind == scene::Environment::Kind::Map)
+    description.environment.kind = scene::Environment::Kind::None;
+  return scene::buildScene(description);
+}
+
+}  // namespace
 
 namespace {
 
@@ -59,7 +75,7 @@ void runView(const PlotCommandOptions& options) {
   input.sampled = &sampled;
   scene::Scene scene;
   if (!options.sceneFile.empty()) {
-    scene = parse::loadScene(options.sceneFile);
+    scene = plotScene(options.sceneFile);
     input.sceneFile = options.sceneFile;
     for (const scene::SceneObject& object : scene.objects) {
       const scene::Material& material = scene.materials.at(object.material);
@@ -139,7 +155,7 @@ void runPlot(const PlotCommandOptions& options) {
   input.sampled = &sampled;
   scene::Scene scene;
   if (!options.sceneFile.empty()) {
-    scene = parse::loadScene(options.sceneFile);
+    scene = plotScene(options.sceneFile);
     input.sceneFile = options.sceneFile;
     for (const scene::SceneObject& object : scene.objects)
       input.objects.push_back({object.name, &object.mesh});

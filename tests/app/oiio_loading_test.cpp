@@ -102,6 +102,14 @@ TEST_F(OiioLoading, PlotAndTessellateDoNotLoadOpenImageIo) {
                    (work_ / "plot.png").string(), "-q"},
                   0);
   expectNotLoaded({"tessellate", sceneFile().string(), "-o", (work_ / "t.obj").string(), "-q"}, 0);
+  // Nor with the demo scene's sky (an EXR environment map) and textures, which are never drawn.
+  const std::string demo = std::string(FLYPATH_SOURCE_DIR) + "/scenes/demo.yaml";
+  expectNotLoaded({"plot", examplePath("waypoints.yaml"), "--scene", demo, "-o",
+                   (work_ / "demo.png").string(), "-q"},
+                  0);
+  expectNotLoaded({"plot", examplePath("waypoints.yaml"), "--scene", demo, "-o",
+                   (work_ / "demo.html").string(), "-q"},
+                  0);
 }
 
 TEST_F(OiioLoading, UsageErrorsDoNotLoadOpenImageIo) {
