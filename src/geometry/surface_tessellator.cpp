@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <span>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -26,12 +27,14 @@ namespace {
 using spline::NurbsCurve;
 using spline::NurbsSurface;
 
-constexpr double kSideShare = 0.3;       // sides are split to this fraction of the tolerance
-constexpr double kInteriorShare = 0.85;  // interior grids aim at this fraction
-constexpr double kSafety = 1.15;         // on sampled second derivatives
-constexpr int kSideSamples = 12;         // intervals sampled along a side
-constexpr int kCellSamples = 6;          // intervals sampled along each direction of a cell
-constexpr int kMaxRefinements = 8;       // of one side or one cell before giving up
+constexpr double kSideShare = 0.1;      // sides are split to this fraction of the tolerance
+constexpr double kInteriorShare = 1.0;  // interior layouts aim at this fraction
+constexpr double kSafety = 1.15;        // on sampled second derivatives
+constexpr int kSideSamples = 12;        // intervals sampled along a side
+constexpr int kCellSamples = 6;         // intervals sampled along each direction of a cell
+constexpr int kMaxRefinements = 8;      // of one side or one cell before giving up
+constexpr int kProjectionSteps = 8;     // Gauss-Newton steps onto the surface (distanceToSurface)
+constexpr int kProjectionHalvings = 4;  // of a projection step that comes no closer
 
 std::string text(double x) {
   char buffer[32];
@@ -158,21 +161,81 @@ std::vector<int> shareResolution(int total, const std::vector<double>& breaks) {
   return counts;
 }
 
-// The largest sampled |second difference| / h^2 of `curve` over [a, b], times kSafety.
+// The distance from `p` to the segment [a, b].
+double distanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 ab = b - a;
+  const double length2 = glm::dot(ab, ab);
+  const double f = length2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + f * ab));
+}
+
+// A density sampled at kSideSamples + 1 equally spaced parameters of [a, b] (segments per
+// unit parameter); `count` segments placed so that each holds the same share of its
+// integral (equidistribution), returned as the parameters inside (a, b), ascending. Two
+// percent of the mean density is added everywhere, so that no segment spans a whole region
+// that happens to sample as flat; a density that is zero throughout gives equal segments.
+std::vector<double> equidistribute(std::span<const double> density, double a, double b, int count) {
+  const int samples = int(density.size()) - 1;
+  std::vector<double> cumulative(density.size(), 0.0);
+  double mean = 0.0;
+  for (double d : density) mean += d / double(density.size());
+  const double floor = 0.02 * mean;
+  for (int k = 0; k < samples; ++k)
+    cumulative[k + 1] = cumulative[k] + 0.5 * (density[k] + density[k + 1]) + 2.0 * floor;
+  std::vector<double> inside;
+  const double total = cumulative.back();
+  for (int i = 1; i < count; ++i) {
+    const double f = double(i) / count;
+    if (!(total > 0.0) || !std::isfinite(total)) {
+      inside.push_back(a + (b - a) * f);
+      continue;
+    }
+    const double target = f * total;
+    int k =
+        int(std::upper_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin()) -
+        1;
+    k = std::clamp(k, 0, samples - 1);
+    const double width = cumulative[k + 1] - cumulative[k];
+    const double local = width > 0.0 ? (target - cumulative[k]) / width : 0.0;
+    inside.push_back(a + (b - a) * ((k + std::clamp(local, 0.0, 1.0)) / samples));
+  }
+  return inside;
+}
+
+// The geometric segment density of `curve` over [a, b] for chords within `tolerance`: from
+// the sampled second differences, their part across the curve's direction only (a chord
+// of parameter length h deviates by about h^2 |C''_perp| / 8; the part along the curve is
+// the parameterization's uneven speed, which moves points along the curve, not off it),
+// times kSafety.
 template <class Curve>
-double sampledSecondDerivative(const Curve& curve, double a, double b) {
+std::vector<double> chordDensity(const Curve& curve, double a, double b, double tolerance) {
   const double h = (b - a) / kSideSamples;
   glm::dvec3 p[kSideSamples + 1];
   for (int k = 0; k <= kSideSamples; ++k) p[k] = curve(a + (b - a) * k / kSideSamples);
-  double largest = 0.0;
-  for (int k = 1; k < kSideSamples; ++k)
-    largest = std::max(largest, glm::length(p[k + 1] - 2.0 * p[k] + p[k - 1]));
-  return kSafety * largest / (h * h);
+  std::vector<double> density(kSideSamples + 1, 0.0);
+  for (int k = 1; k < kSideSamples; ++k) {
+    const glm::dvec3 second = p[k + 1] - 2.0 * p[k] + p[k - 1];
+    const glm::dvec3 chord = p[k + 1] - p[k - 1];
+    const double length2 = glm::dot(chord, chord);
+    const glm::dvec3 across =
+        length2 > 0.0 ? second - (glm::dot(second, chord) / length2) * chord : second;
+    density[k] = std::sqrt(kSafety * glm::length(across) / (h * h) / (8.0 * tolerance));
+  }
+  density[0] = density[1];
+  density[kSideSamples] = density[kSideSamples - 1];
+  return density;
 }
 
-// Splits [a, b] of `curve` into uniform segments whose chords stay within `tolerance` at
-// their midpoints and quarter points (or into `fixedCount` segments); returns the parameters
-// inside (a, b), ascending.
+double integral(std::span<const double> density, double a, double b) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k + 1 < density.size(); ++k) sum += 0.5 * (density[k] + density[k + 1]);
+  return sum * (b - a) / double(density.size() - 1);
+}
+
+// Splits [a, b] of `curve` into segments whose chords stay within `tolerance` of the curve,
+// placed where its curvature needs them (or into `fixedCount` equal segments); returns the
+// parameters inside (a, b), ascending. Each chord is checked at the curve points a quarter,
+// half and three quarters along its parameter interval: their distance to the chord.
 //
 // `demand` takes the largest segment count checked against `cap` (see PatchTessellator::
 // demand()).
@@ -187,8 +250,8 @@ std::vector<double> splitSpan(const Curve& curve, double a, double b, double tol
   };
   if (fixedCount > 0) return uniform(fixedCount);
 
-  const double second = sampledSecondDerivative(curve, a, b);
-  double estimate = std::ceil((b - a) * std::sqrt(second / (8.0 * tolerance)));
+  const std::vector<double> density = chordDensity(curve, a, b, tolerance);
+  double estimate = std::ceil(integral(density, a, b));
   for (int attempt = 0;; ++attempt) {
     demand = std::max(demand, std::isnan(estimate) ? HUGE_VAL : estimate);
     if (!(estimate <= double(cap)))
@@ -197,20 +260,19 @@ std::vector<double> splitSpan(const Curve& curve, double a, double b, double tol
                       " needs more than the limit of " + std::to_string(cap) +
                       " triangles; raise the tolerance");
     const int n = std::max(1, int(estimate));
-    // Check each chord at its midpoint and quarter points.
+    const std::vector<double> inside = equidistribute(density, a, b, n);
     double worst = 0.0;
+    double t0 = a;
     glm::dvec3 start = curve(a);
     for (int k = 0; k < n; ++k) {
-      const double t0 = a + (b - a) * (double(k) / n);
-      const double t1 = k + 1 == n ? b : a + (b - a) * (double(k + 1) / n);
+      const double t1 = k + 1 == n ? b : inside[k];
       const glm::dvec3 end = curve(t1);
-      for (double f : {0.25, 0.5, 0.75}) {
-        const glm::dvec3 chord = (1.0 - f) * start + f * end;
-        worst = std::max(worst, glm::length(curve(t0 + f * (t1 - t0)) - chord));
-      }
+      for (double f : {0.25, 0.5, 0.75})
+        worst = std::max(worst, distanceToSegment(curve(t0 + f * (t1 - t0)), start, end));
       start = end;
+      t0 = t1;
     }
-    if (worst <= std::max(tolerance, noise) || attempt == kMaxRefinements) return uniform(n);
+    if (worst <= std::max(tolerance, noise) || attempt == kMaxRefinements) return inside;
     estimate = std::ceil(n * std::clamp(1.1 * std::sqrt(worst / tolerance), 1.25, 4.0));
   }
 }
@@ -448,46 +510,113 @@ class PatchTessellator {
 
   // Cells ---------------------------------------------------------------------------------
 
-  // The grid size a cell needs: from its sampled second derivatives, the interpolation error
-  // of a grid triangle with legs hu, hv is at most ((Muu + Muv) hu^2 + (Mvv + Muv) hv^2) / 8;
-  // the two terms get half the budget each.
-  std::pair<double, double> estimateGrid(double ua, double ub, double va, double vb) {
+  // Segment densities over a cell (segments per unit parameter), sampled on a
+  // (kCellSamples + 1)^2 grid, [i][j] at u index i and v index j. A triangle edge e = (du, dv)
+  // in the parameters deviates from the surface by about |II(e, e)| / 8 (II the second
+  // fundamental form: the normal parts of the second derivatives L, M, N), at most
+  // ((|L| + |M|) du^2 + (|N| + |M|) dv^2) / 8; each term gets half the cell's share of the
+  // tolerance. Only the parts along the normal count: the tangential parts of the second
+  // derivatives are the parameterization's uneven speed (a rational patch's), which slides
+  // points along the surface, not off it.
+  struct CellDensity {
+    double u[kCellSamples + 1][kCellSamples + 1];
+    double v[kCellSamples + 1][kCellSamples + 1];
+  };
+
+  CellDensity cellDensity(double ua, double ub, double va, double vb) const {
     constexpr int n = kCellSamples;
     glm::dvec3 p[n + 1][n + 1];
-    for (int i = 0; i <= n; ++i)
-      for (int j = 0; j <= n; ++j)
-        p[i][j] = spline::evaluate(s_, ua + (ub - ua) * i / n, va + (vb - va) * j / n);
-    const double hu = (ub - ua) / n;
-    const double hv = (vb - va) / n;
-    double muu = 0.0, mvv = 0.0, muv = 0.0;
+    glm::dvec3 normal[n + 1][n + 1];
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j) {
-        if (i > 0 && i < n)
-          muu = std::max(muu, glm::length(p[i + 1][j] - 2.0 * p[i][j] + p[i - 1][j]));
-        if (j > 0 && j < n)
-          mvv = std::max(mvv, glm::length(p[i][j + 1] - 2.0 * p[i][j] + p[i][j - 1]));
-        if (i < n && j < n)
-          muv = std::max(muv, glm::length(p[i + 1][j + 1] - p[i + 1][j] - p[i][j + 1] + p[i][j]));
+        const spline::SurfaceSample sample =
+            spline::evaluateWithNormal(s_, ua + (ub - ua) * i / n, va + (vb - va) * j / n);
+        p[i][j] = sample.position;
+        normal[i][j] = sample.normal;
       }
-    muu *= kSafety / (hu * hu);
-    mvv *= kSafety / (hv * hv);
-    muv *= kSafety / (hu * hv);
-    const double budget = 8.0 * kInteriorShare * options_.tolerance;
-    const double a = muu + muv;
-    const double b = mvv + muv;
-    // Balanced split, then the direction that needs fewer segments gives its slack to the other.
-    const double lu = ub - ua;
-    const double lv = vb - va;
-    double nu = std::max(1.0, std::ceil(lu * std::sqrt(a / (0.5 * budget))));
-    double nv = std::max(1.0, std::ceil(lv * std::sqrt(b / (0.5 * budget))));
-    if (nu <= nv) {
-      const double slack = budget - a * (lu / nu) * (lu / nu);
-      if (b > 0.0 && slack > 0.0) nv = std::max(1.0, std::ceil(lv * std::sqrt(b / slack)));
-    } else {
-      const double slack = budget - b * (lv / nv) * (lv / nv);
-      if (a > 0.0 && slack > 0.0) nu = std::max(1.0, std::ceil(lu * std::sqrt(a / slack)));
+    const double hu = (ub - ua) / n;
+    const double hv = (vb - va) / n;
+    const double share = 4.0 * kInteriorShare * options_.tolerance;  // 8 x half the share
+    CellDensity d;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n; ++j) {
+        const glm::dvec3& m = normal[i][j];
+        const int ic = std::clamp(i, 1, n - 1), jc = std::clamp(j, 1, n - 1);
+        const int i0 = std::min(i, n - 1), j0 = std::min(j, n - 1);
+        const double l =
+            std::abs(glm::dot(m, p[ic + 1][j] - 2.0 * p[ic][j] + p[ic - 1][j])) / (hu * hu);
+        const double nn =
+            std::abs(glm::dot(m, p[i][jc + 1] - 2.0 * p[i][jc] + p[i][jc - 1])) / (hv * hv);
+        const double twist =
+            std::abs(glm::dot(m, p[i0 + 1][j0 + 1] - p[i0 + 1][j0] - p[i0][j0 + 1] + p[i0][j0])) /
+            (hu * hv);
+        d.u[i][j] = std::sqrt(kSafety * (l + twist) / share);
+        d.v[i][j] = std::sqrt(kSafety * (nn + twist) / share);
+      }
+    return d;
+  }
+
+  // How a cell's interior is laid out: inner rows at `across` parameters, each split along
+  // the other parameter where the surface needs it (`along`, the parameters inside the cell),
+  // so a row that needs few triangles (near a pole, on a flatter stretch) gets few. Rows run
+  // along u (v constant) or along v, whichever the densities say needs fewer triangles.
+  struct CellPlan {
+    bool alongU = true;
+    std::vector<double> across;
+    std::vector<std::vector<double>> along;
+    int widest = 0;  // the most segments of any row
+    // What the densities ask for before the layout's minimum of 2 rows of 2 segments: the
+    // number of row spacings and the most segments of a row.
+    int neededRows = 1;
+    int neededWidest = 1;
+  };
+
+  CellPlan planCell(double ua, double ub, double va, double vb, const CellDensity& d,
+                    double scale) const {
+    constexpr int n = kCellSamples;
+    // density(alongU, i, k): the density along the rows at along-sample i, across-sample k;
+    // acrossDensity: across the rows.
+    auto alongDensity = [&](bool alongU, int i, int k) { return alongU ? d.u[i][k] : d.v[k][i]; };
+    auto acrossDensity = [&](bool alongU, int i, int k) { return alongU ? d.v[i][k] : d.u[k][i]; };
+    auto cost = [&](bool alongU) {
+      const double alongLength = alongU ? ub - ua : vb - va;
+      double total = 0.0;
+      for (int k = 0; k <= n; ++k) {
+        double rows = 0.0, segments = 0.0;
+        for (int i = 0; i <= n; ++i) {
+          rows = std::max(rows, acrossDensity(alongU, i, k));
+          segments += (i == 0 || i == n ? 0.5 : 1.0) * alongDensity(alongU, i, k);
+        }
+        total += (k == 0 || k == n ? 0.5 : 1.0) * rows * segments * alongLength / n;
+      }
+      return total;
+    };
+    CellPlan plan;
+    plan.alongU = !(cost(false) < cost(true));
+    const bool alongU = plan.alongU;
+    const double a0 = alongU ? ua : va, a1 = alongU ? ub : vb;
+    const double c0 = alongU ? va : ua, c1 = alongU ? vb : ub;
+    std::vector<double> across(n + 1);
+    for (int k = 0; k <= n; ++k) {
+      across[k] = 0.0;
+      for (int i = 0; i <= n; ++i) across[k] = std::max(across[k], acrossDensity(alongU, i, k));
     }
-    return {nu, nv};
+    const double rowsNeeded = std::ceil(scale * integral(across, c0, c1));
+    plan.neededRows = int(std::clamp(rowsNeeded, 1.0, 1e9));
+    const int rows = int(std::max(2.0, rowsNeeded));
+    plan.across = equidistribute(across, c0, c1, rows);
+    std::vector<double> along(n + 1);
+    for (double c : plan.across) {
+      const int k = std::clamp(int((c - c0) / (c1 - c0) * n), 0, n - 1);
+      for (int i = 0; i <= n; ++i)
+        along[i] = std::max(alongDensity(alongU, i, k), alongDensity(alongU, i, k + 1));
+      const double segmentsNeeded = std::ceil(scale * integral(along, a0, a1));
+      plan.neededWidest = std::max(plan.neededWidest, int(std::clamp(segmentsNeeded, 1.0, 1e9)));
+      const int segments = int(std::max(2.0, segmentsNeeded));
+      plan.widest = std::max(plan.widest, segments);
+      plan.along.push_back(equidistribute(along, a0, a1, segments));
+    }
+    return plan;
   }
 
   void buildCell(int i, int j) {
@@ -497,24 +626,11 @@ class PatchTessellator {
     const Side& top = hSide(i, j + 1);
     const Side& left = vSide(i, j);
     const Side& right = vSide(i + 1, j);
-
-    double nu, nv;
-    if (fixed_) {
-      nu = uCounts_[i];
-      nv = vCounts_[j];
-    } else {
-      std::tie(nu, nv) = estimateGrid(ua, ub, va, vb);
-      // Where both opposite sides agree and the estimate is not finer, take their count: the
-      // cell is then a plain grid.
-      if (bottom.segments() == top.segments() && nu <= bottom.segments()) nu = bottom.segments();
-      if (left.segments() == right.segments() && nv <= left.segments()) nv = left.segments();
-    }
     const std::size_t vertexMark = positions_.size();
     const std::size_t triangleMark = triangles_.size();
-    double previous = HUGE_VAL;
-    for (int attempt = 0;; ++attempt) {
-      noteDemand(2.0 * (nu + 1) * (nv + 1) + double(triangles_.size()));
-      if (!(2.0 * (nu + 1) * (nv + 1) + double(triangles_.size()) <= double(budget_)))
+    auto checkBudget = [&](double need) {
+      noteDemand(need);
+      if (!(need <= double(budget_)))
         throw Error(SourceLoc{name_, 0, 0},
                     fixed_ ? "the resolution " + std::to_string(options_.resolution) +
                                  " needs more than the limit of " + std::to_string(budget_) +
@@ -522,34 +638,110 @@ class PatchTessellator {
                            : "tessellating to the tolerance " + text(options_.tolerance) +
                                  " needs more than the limit of " + std::to_string(budget_) +
                                  " triangles; raise the tolerance");
-      const int iu = int(nu);
-      const int iv = int(nv);
-      if (iu == bottom.segments() && iu == top.segments() && iv == left.segments() &&
-          iv == right.segments())
-        plainGrid(ua, ub, va, vb, iu, iv, bottom, top, left, right);
+    };
+    if (fixed_) {
+      const int nu = uCounts_[i];
+      const int nv = vCounts_[j];
+      checkBudget(2.0 * (nu + 1) * (nv + 1) + double(triangles_.size()));
+      if (nu == bottom.segments() && nu == top.segments() && nv == left.segments() &&
+          nv == right.segments())
+        plainGrid(ua, ub, va, vb, nu, nv, bottom, top, left, right);
       else
-        stitchedGrid(ua, ub, va, vb, std::max(iu, 2), std::max(iv, 2), bottom, top, left, right);
+        stitchedGrid(ua, ub, va, vb, std::max(nu, 2), std::max(nv, 2), bottom, top, left, right);
+      double worst = 0.0;
+      for (std::size_t t = triangleMark; t < triangles_.size(); ++t)
+        worst = std::max(worst, deviation(triangles_[t]));
+      maxDeviation_ = std::max(maxDeviation_, worst);
+      return;
+    }
+
+    const CellDensity density = cellDensity(ua, ub, va, vb);
+    // Where both pairs of opposite sides agree and the plan is not finer, the cell is a plain
+    // grid through the side vertices.
+    bool plainAllowed = bottom.segments() == top.segments() && left.segments() == right.segments();
+    double scale = 1.0;
+    double previous = HUGE_VAL;
+    for (int attempt = 0;; ++attempt) {
+      const CellPlan plan = planCell(ua, ub, va, vb, density, scale);
+      checkBudget(2.0 * (double(plan.across.size()) + 2.0) * (plan.widest + 1) +
+                  double(triangles_.size()));
+      const int alongSides = plan.alongU ? bottom.segments() : left.segments();
+      const int acrossSides = plan.alongU ? left.segments() : bottom.segments();
+      const bool plain =
+          plainAllowed && plan.neededWidest <= alongSides && plan.neededRows <= acrossSides;
+      if (plain)
+        plainGrid(ua, ub, va, vb, bottom.segments(), left.segments(), bottom, top, left, right);
+      else
+        rowsCell(plan, bottom, top, left, right);
 
       double worst = 0.0;
       for (std::size_t t = triangleMark; t < triangles_.size(); ++t)
         worst = std::max(worst, deviation(triangles_[t]));
-      // Done when within the tolerance; given up when refining stopped helping (a deviation
+      // Done when within the tolerance; given up when refining stopped helping (by 2%: a deviation
       // that is not interpolation error) or after kMaxRefinements.
-      if (fixed_ || worst <= std::max(options_.tolerance, noise_) || attempt == kMaxRefinements ||
-          worst > 0.95 * previous) {
+      if (worst <= std::max(options_.tolerance, noise_) || attempt == kMaxRefinements ||
+          (!plain && worst > 0.98 * previous)) {
         maxDeviation_ = std::max(maxDeviation_, worst);
         return;
       }
-      previous = worst;
-      // Too coarse: throw this cell's interior away and try a finer grid.
+      if (!plain) {
+        previous = worst;
+        scale *=
+            std::clamp(1.05 * std::sqrt(worst / (kInteriorShare * options_.tolerance)), 1.25, 4.0);
+      }
+      plainAllowed = false;
+      // Too coarse: throw this cell's interior away and try a finer layout.
       positions_.resize(vertexMark);
       normals_.resize(vertexMark);
       params_.resize(vertexMark);
       triangles_.resize(triangleMark);
-      const double factor =
-          std::clamp(1.05 * std::sqrt(worst / (kInteriorShare * options_.tolerance)), 1.25, 4.0);
-      nu = std::max(2.0, std::ceil(std::max(nu, 2.0) * factor));
-      nv = std::max(2.0, std::ceil(std::max(nv, 2.0) * factor));
+    }
+  }
+
+  // A cell laid out by `plan`: the inner rows, joined to each other and, by strips, to the
+  // cell's sides. Neighbouring rows of equal length are joined quad by quad, others by a strip.
+  void rowsCell(const CellPlan& plan, const Side& bottom, const Side& top, const Side& left,
+                const Side& right) {
+    const bool alongU = plan.alongU;
+    std::vector<std::vector<unsigned>> rows(plan.across.size());
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (double a : plan.along[r])
+        rows[r].push_back(addSurfaceVertex(alongU ? glm::dvec2(a, plan.across[r])
+                                                  : glm::dvec2(plan.across[r], a)));
+    for (std::size_t r = 0; r + 1 < rows.size(); ++r) {
+      const std::vector<unsigned>& low = rows[r];
+      const std::vector<unsigned>& high = rows[r + 1];
+      if (low.size() == high.size()) {
+        for (std::size_t k = 0; k + 1 < low.size(); ++k)
+          if (alongU)
+            addQuad(low[k], low[k + 1], high[k + 1], high[k]);
+          else
+            addQuad(low[k], high[k], high[k + 1], low[k + 1]);
+      } else {
+        Side row;
+        row.vertices = low;
+        stitch(row, high, alongU ? SideKind::kBottom : SideKind::kLeft, 0.0);
+      }
+    }
+    std::vector<unsigned> firsts, lasts;
+    for (const std::vector<unsigned>& row : rows) {
+      firsts.push_back(row.front());
+      lasts.push_back(row.back());
+    }
+    const double ua = params_[bottom.vertices.front()].x;
+    const double ub = params_[bottom.vertices.back()].x;
+    const double va = params_[left.vertices.front()].y;
+    const double vb = params_[left.vertices.back()].y;
+    if (alongU) {
+      stitch(bottom, rows.front(), SideKind::kBottom, va);
+      stitch(top, rows.back(), SideKind::kTop, vb);
+      stitch(left, firsts, SideKind::kLeft, ua);
+      stitch(right, lasts, SideKind::kRight, ub);
+    } else {
+      stitch(bottom, firsts, SideKind::kBottom, va);
+      stitch(top, lasts, SideKind::kTop, vb);
+      stitch(left, rows.front(), SideKind::kLeft, ua);
+      stitch(right, rows.back(), SideKind::kRight, ub);
     }
   }
 
@@ -580,10 +772,20 @@ class PatchTessellator {
       at(0, j) = left.vertices[j];
       at(nu, j) = right.vertices[j];
     }
+    // Inside, each grid line runs between the matching vertices of opposite sides (their
+    // parameters blended; the same where the sides are split alike, as fixed grids are).
+    auto blend = [](double a, double b, double f) { return a == b ? a : a + (b - a) * f; };
     for (int j = 1; j < nv; ++j)
-      for (int i = 1; i < nu; ++i)
-        at(i, j) = addSurfaceVertex(
-            glm::dvec2(ua + (ub - ua) * (double(i) / nu), va + (vb - va) * (double(j) / nv)));
+      for (int i = 1; i < nu; ++i) {
+        const double fu = double(i) / nu, fv = double(j) / nv;
+        const double u = fixed_
+                             ? ua + (ub - ua) * fu
+                             : blend(params_[bottom.vertices[i]].x, params_[top.vertices[i]].x, fv);
+        const double v = fixed_
+                             ? va + (vb - va) * fv
+                             : blend(params_[left.vertices[j]].y, params_[right.vertices[j]].y, fu);
+        at(i, j) = addSurfaceVertex(glm::dvec2(u, v));
+      }
     for (int j = 0; j < nv; ++j)
       for (int i = 0; i < nu; ++i) addQuad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
   }
@@ -739,15 +941,58 @@ std::optional<std::string> optionsProblem(const TessellationOptions& options) {
   return std::nullopt;
 }
 
+double distanceToSurface(const NurbsSurface& surface, const glm::dvec3& point, glm::dvec2 param,
+                         glm::dvec2 reach) {
+  const spline::ParamRange du = surface.domainU(), dv = surface.domainV();
+  const glm::dvec2 lo = glm::max(glm::dvec2(du.begin, dv.begin), param - reach);
+  const glm::dvec2 hi = glm::min(glm::dvec2(du.end, dv.end), param + reach);
+  spline::SurfaceDerivatives d = spline::evaluateDerivatives(surface, param.x, param.y);
+  double best = glm::length(d.position - point);
+  for (int step = 0; step < kProjectionSteps && best > 0.0; ++step) {
+    // Gauss-Newton on |S(u, v) - point|^2: J^T J delta = -J^T r, J = [S_u S_v], a
+    // vanishing fraction of the diagonal added where J loses rank (a pole).
+    const glm::dvec3 r = d.position - point;
+    const double a11 = glm::dot(d.du, d.du), a12 = glm::dot(d.du, d.dv);
+    const double a22 = glm::dot(d.dv, d.dv);
+    const double g1 = glm::dot(d.du, r), g2 = glm::dot(d.dv, r);
+    const double damping = 1e-12 * (a11 + a22);
+    const double b11 = a11 + damping, b22 = a22 + damping;
+    const double det = b11 * b22 - a12 * a12;
+    if (!(det > 0.0)) break;
+    const glm::dvec2 delta(-(b22 * g1 - a12 * g2) / det, -(b11 * g2 - a12 * g1) / det);
+    // The step, halved until it comes closer (at most kProjectionHalvings times).
+    bool closer = false;
+    for (int halving = 0; halving <= kProjectionHalvings && !closer; ++halving) {
+      const glm::dvec2 next = glm::clamp(param + std::ldexp(1.0, -halving) * delta, lo, hi);
+      if (next == param) break;
+      const spline::SurfaceDerivatives e = spline::evaluateDerivatives(surface, next.x, next.y);
+      const double distance = glm::length(e.position - point);
+      if (distance < best) {
+        closer = true;
+        best = distance;
+        param = next;
+        d = e;
+      }
+    }
+    if (!closer) break;
+  }
+  return best;
+}
+
 double triangleDeviation(const NurbsSurface& surface, const glm::dvec3 (&positions)[3],
                          const glm::dvec2 (&params)[3]) {
   static constexpr double kWeights[4][3] = {
       {0.5, 0.5, 0.0}, {0.0, 0.5, 0.5}, {0.5, 0.0, 0.5}, {1.0 / 3, 1.0 / 3, 1.0 / 3}};
+  // The search stays near the triangle: within twice its extent in the parameters.
+  const spline::ParamRange du = surface.domainU(), dv = surface.domainV();
+  const glm::dvec2 lo = glm::min(params[0], glm::min(params[1], params[2]));
+  const glm::dvec2 hi = glm::max(params[0], glm::max(params[1], params[2]));
+  const glm::dvec2 reach = glm::max(2.0 * (hi - lo), 1e-6 * glm::dvec2(du.length(), dv.length()));
   double worst = 0.0;
   for (const auto& w : kWeights) {
     const glm::dvec3 p = w[0] * positions[0] + w[1] * positions[1] + w[2] * positions[2];
     const glm::dvec2 q = w[0] * params[0] + w[1] * params[1] + w[2] * params[2];
-    worst = std::max(worst, glm::length(spline::evaluate(surface, q.x, q.y) - p));
+    worst = std::max(worst, distanceToSurface(surface, p, q, reach));
   }
   return worst;
 }

@@ -4,11 +4,12 @@
 // grid; crack-free where patches share a boundary curve.
 //
 // Deviation. The deviation of a triangle is measured at its three edge midpoints and its
-// centroid: at each, the distance between the point of the triangle and the exact surface
-// point S(u, v) at the same barycentric blend of the corners' (u, v). This is an upper bound
-// on the distance from those triangle points to the surface (the closest surface point is
-// no farther), so "deviation <= tolerance" is conservative; it also counts the stretch of
-// the parameterization, so unevenly parameterized flat regions get a few more triangles.
+// centroid: at each, the distance from the point of the triangle to the surface, found by
+// Gauss-Newton steps from the surface point at the same barycentric blend of the corners'
+// (u, v) towards the closest one (distanceToSurface). It is the distance to a point of the
+// surface, so never below the true distance: "deviation <= tolerance" is conservative. It is
+// geometric: the parameterization's uneven speed (a rational patch's, a non-uniform one's)
+// slides the blended point along the surface but does not count.
 //
 // Design. Each patch is cut along its knot lines into cells, one polynomial (or rational)
 // piece each. Every cell side is subdivided from the curve it lies on alone: a side on the
@@ -16,24 +17,28 @@
 // parameter range normalized), so that two patches whose boundaries are the same NURBS curve
 // (same control points and weights, proportional knots, either direction) produce the same
 // vertices there; a side inside the patch from its iso-parameter curve, once, for both
-// cells. A side is split uniformly within its knot span into as many segments as its
-// sampled second derivative needs for 0.3 of the tolerance (the strips next to it inherit
-// about its chord error), then checked at the segment midpoints and quarter points and split
-// further if needed. Each cell's interior is a
-// uniform grid chosen from the cell's sampled second derivatives; where the grid does not
-// meet the side vertices it is inset by one row and joined to them by a strip that uses
-// every side vertex, so no triangle edge ends in the middle of another (no T-junctions).
-// Every triangle is then measured; a cell whose triangles exceed the tolerance is rebuilt
-// with a finer grid (at most 8 times, and not once refining stops helping: then the
-// measured excess shows in maxDeviation rather than being hidden). At a collapsed side (a
+// cells. A side is split within its knot span where its curvature (the sampled second derivative
+// across the curve) needs it, equidistributed, for 0.1 of the tolerance (the strips next to
+// it inherit about its chord error), then its chords are checked against the curve at their
+// midpoints and quarter points and split further if needed. Each cell's interior is a set of
+// inner rows (of constant v, or of constant u, whichever needs fewer triangles) placed where
+// the surface's normal curvature across them needs them, each row split along its length
+// where the surface needs it, so a row near a pole or on a flatter stretch gets fewer
+// vertices; rows are joined quad by quad where they have as many vertices, by a strip
+// otherwise, and to the cell's sides by strips that use every side vertex, so no triangle
+// edge ends in the middle of another (no T-junctions). Where both pairs of opposite sides
+// have as many vertices and the surface needs no more, the cell is a plain grid through
+// them. Every triangle is then measured; a cell whose triangles exceed the tolerance is
+// rebuilt finer (at most 8 times, and not once refining stops helping: then the measured
+// excess shows in maxDeviation rather than being hidden). A fixed resolution gives uniform
+// grids. At a collapsed side (a
 // pole) the strip is a fan whose triangles each get their own copy of the pole vertex, at
 // the (u, v) under the middle of the opposite edge, so texture coordinates and the measured
 // deviation stay sound there.
 //
 // Limits. Shared boundaries must be the same NURBS curve (weights equal, not merely
 // proportional); a C0 knot line inside one patch gets the normals of the span before it (no
-// split vertices); grids are uniform within a knot span, so a strongly uneven
-// parameterization (rational patches) costs extra triangles. The patches are finally welded
+// split vertices). The patches are finally welded
 // (defaultWeldEpsilon) so shared boundaries have bitwise identical positions, and degenerate
 // triangles (the collapsed ones at poles) are removed.
 
@@ -79,6 +84,15 @@ Tessellation tessellate(const spline::NurbsSurface& surface, const TessellationO
                         const std::string& name = {});
 Tessellation tessellate(std::span<const spline::NurbsSurface> patches,
                         const TessellationOptions& options, const std::string& name = {});
+
+// The distance from `point` to `surface` near the parameters `param`: up to 4 Gauss-Newton
+// steps towards the closest surface point, each kept only if it comes closer, within the
+// domain and within `reach` of `param` in each parameter (the triangle's neighbourhood, not
+// another part of the surface that folds back close by); the distance to the last point
+// kept (an upper bound, exact once converged). triangleDeviation's reach is twice the
+// triangle's extent in each parameter.
+double distanceToSurface(const spline::NurbsSurface& surface, const glm::dvec3& point,
+                         glm::dvec2 param, glm::dvec2 reach);
 
 // The deviation of one triangle against `surface` as defined above; `params` are the domain
 // parameters (u, v) of its corners.

@@ -158,14 +158,53 @@ inline std::vector<spline::NurbsSurface> splitSphere(const spline::NurbsSurface&
   return patches;
 }
 
-// The largest distance, over the edge midpoints and centroids of the mesh's triangles,
-// between the triangle point and the surface at the corresponding (u, v) (mesh texture
-// coordinates are (u, v) normalized to the domain). Written apart from the tessellator's
-// own measure.
-inline double measuredDeviation(const spline::NurbsSurface& s, const TriangleMesh& mesh) {
+// The distance from `p` to the surface `s` within `reach` of the parameters `q` (each way,
+// clipped to the domain), found without derivatives (independently of the tessellator's
+// Gauss-Newton projection): the best of a 9 x 9 grid over a window, the window then
+// re-centred on it and shrunk by 3, 16 times; the first window is the whole box.
+inline double distanceBySearch(const spline::NurbsSurface& s, const glm::dvec3& p, glm::dvec2 q,
+                               double reachU, double reachV) {
   const spline::ParamRange du = s.domainU(), dv = s.domainV();
+  const glm::dvec2 lo(std::max(du.begin, q.x - reachU), std::max(dv.begin, q.y - reachV));
+  const glm::dvec2 hi(std::min(du.end, q.x + reachU), std::min(dv.end, q.y + reachV));
+  double best = glm::length(spline::evaluate(s, q.x, q.y) - p);
+  glm::dvec2 at = q;  // where `best` is
+  glm::dvec2 centre = 0.5 * (lo + hi);
+  glm::dvec2 half = 0.5 * (hi - lo);
+  for (int level = 0; level < 16; ++level) {
+    for (int i = -4; i <= 4; ++i)
+      for (int j = -4; j <= 4; ++j) {
+        const double u = std::clamp(centre.x + half.x * i / 4.0, lo.x, hi.x);
+        const double v = std::clamp(centre.y + half.y * j / 4.0, lo.y, hi.y);
+        const double d = glm::length(spline::evaluate(s, u, v) - p);
+        if (d < best) {
+          best = d;
+          at = glm::dvec2(u, v);
+        }
+      }
+    centre = at;
+    half /= 3.0;
+  }
+  return best;
+}
+
+// The deviation as the tessellator defines it (the distance to the surface from each
+// triangle's edge midpoints and centroid, within twice the triangle's parameter extent),
+// measured independently with distanceBySearch, over every `stride`-th triangle (1: all):
+// the largest, and the largest difference from `reported(p, q)`, the tessellator's own
+// figure for the triangle with corners p at parameters q.
+struct DeviationCheck {
   double worst = 0.0;
-  for (const glm::uvec3& t : mesh.triangles) {
+  double largestDisagreement = 0.0;
+};
+
+template <class Reported>
+DeviationCheck checkDeviation(const spline::NurbsSurface& s, const TriangleMesh& mesh,
+                              std::size_t stride, const Reported& reported) {
+  const spline::ParamRange du = s.domainU(), dv = s.domainV();
+  DeviationCheck check;
+  for (std::size_t n = 0; n < mesh.triangles.size(); n += stride) {
+    const glm::uvec3& t = mesh.triangles[n];
     glm::dvec3 p[3];
     glm::dvec2 q[3];
     for (int k = 0; k < 3; ++k) {
@@ -173,15 +212,66 @@ inline double measuredDeviation(const spline::NurbsSurface& s, const TriangleMes
       q[k] = glm::dvec2(du.begin + mesh.uvs[t[k]].x * du.length(),
                         dv.begin + mesh.uvs[t[k]].y * dv.length());
     }
-    const glm::dvec3 centroid = (p[0] + p[1] + p[2]) / 3.0;
-    const glm::dvec2 centroidParam = (q[0] + q[1] + q[2]) / 3.0;
-    worst = std::max(worst,
-                     glm::length(spline::evaluate(s, centroidParam.x, centroidParam.y) - centroid));
-    for (int k = 0; k < 3; ++k) {
-      const glm::dvec3 mid = 0.5 * (p[k] + p[(k + 1) % 3]);
-      const glm::dvec2 midParam = 0.5 * (q[k] + q[(k + 1) % 3]);
-      worst = std::max(worst, glm::length(spline::evaluate(s, midParam.x, midParam.y) - mid));
-    }
+    const glm::dvec2 lo = glm::min(q[0], glm::min(q[1], q[2]));
+    const glm::dvec2 hi = glm::max(q[0], glm::max(q[1], q[2]));
+    const double reachU = std::max(2.0 * (hi.x - lo.x), 1e-6 * du.length());
+    const double reachV = std::max(2.0 * (hi.y - lo.y), 1e-6 * dv.length());
+    double triangle = 0.0;
+    auto at = [&](double a, double b, double c) {
+      triangle =
+          std::max(triangle, distanceBySearch(s, a * p[0] + b * p[1] + c * p[2],
+                                              a * q[0] + b * q[1] + c * q[2], reachU, reachV));
+    };
+    at(1.0 / 3, 1.0 / 3, 1.0 / 3);
+    at(0.5, 0.5, 0.0);
+    at(0.0, 0.5, 0.5);
+    at(0.5, 0.0, 0.5);
+    check.worst = std::max(check.worst, triangle);
+    const double r = reported(p, q);
+    check.largestDisagreement = std::max(check.largestDisagreement, std::abs(triangle - r));
+  }
+  return check;
+}
+
+inline double measuredDeviation(const spline::NurbsSurface& s, const TriangleMesh& mesh,
+                                std::size_t stride = 1) {
+  auto none = [](const glm::dvec3(&)[3], const glm::dvec2(&)[3]) { return 0.0; };
+  return checkDeviation(s, mesh, stride, none).worst;
+}
+
+// The point of triangle (a, b, c) closest to `p` (Ericson, Real-Time Collision Detection,
+// 5.1.5).
+inline glm::dvec3 closestPointOnTriangle(const glm::dvec3& p, const glm::dvec3& a,
+                                         const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const glm::dvec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  const glm::dvec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// The exact largest distance of any point of any triangle of `mesh` from the sphere (centre,
+// radius), for meshes whose vertices lie on the sphere: every point of a
+// triangle inscribed in the sphere lies inside it, deepest at the point closest to the centre.
+inline double sphereDeviation(const TriangleMesh& mesh, const glm::dvec3& center, double radius) {
+  double worst = 0.0;
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::dvec3 x = closestPointOnTriangle(center, mesh.positions[t.x], mesh.positions[t.y],
+                                                mesh.positions[t.z]);
+    worst = std::max(worst, radius - glm::length(x - center));
   }
   return worst;
 }

@@ -1,6 +1,7 @@
 #include "geometry/surface_tessellator.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include <glm/geometric.hpp>
@@ -52,8 +53,23 @@ TEST(SurfaceTessellator, SphereVerticesLieOnTheSphereAndNormalsPointOutward) {
     EXPECT_EQ(topology.nonManifoldEdges, 0u);
     EXPECT_EQ(topology.misorientedEdges, 0u);
     EXPECT_LE(t.maxDeviation, tol);
-    EXPECT_LE(test::measuredDeviation(sphere, t.mesh), tol) << "tol=" << tol;
+    // Exactly: the deepest point of every triangle, whole (closed form, not the samples).
+    EXPECT_LE(test::sphereDeviation(t.mesh, center, radius), tol) << "tol=" << tol;
   }
+}
+
+// The rational sphere gets about the triangles its shape needs, not those its uneven
+// parameterization would ask for: issue 15's R = 2.5 at 1e-3 had 68,976 triangles when the
+// deviation was taken at equal parameters (counting the parameters' slip); a UV sphere of
+// equal angles needs about 25,000 at that tolerance, rows shortened towards the poles fewer.
+TEST(SurfaceTessellator, RationalSphereGetsTheTrianglesItsShapeNeeds) {
+  const glm::dvec3 center(0.0);
+  const double radius = 2.5;
+  const Tessellation t = tessellate(nurbsSphere(center, radius), tolerance(1e-3), "sphere");
+  std::printf("R = 2.5 sphere at 1e-3: %zu triangles\n", t.mesh.triangles.size());
+  EXPECT_LE(t.mesh.triangles.size(), 25'000u);
+  EXPECT_LE(test::sphereDeviation(t.mesh, center, radius), 1e-3);
+  EXPECT_GT(test::sphereDeviation(t.mesh, center, radius), 0.5e-3);  // not needlessly fine
 }
 
 // The measured deviation (edge midpoints and centroids against the exact surface) stays
@@ -67,9 +83,19 @@ TEST(SurfaceTessellator, DeviationStaysWithinToleranceOnRandomPatches) {
     for (double tol : {1e-2, 1e-3, 1e-4}) {
       const Tessellation t = tessellate(patch, tolerance(tol));
       ASSERT_FALSE(meshProblem(t.mesh)) << *meshProblem(t.mesh);
-      const double measured = test::measuredDeviation(patch, t.mesh);
-      EXPECT_LE(measured, tol) << "seed=" << seed << " tol=" << tol;
-      EXPECT_NEAR(t.maxDeviation, measured, 1e-12) << "seed=" << seed << " tol=" << tol;
+      EXPECT_LE(t.maxDeviation, tol) << "seed=" << seed << " tol=" << tol;
+      // Up to 1500 triangles spread over the mesh (the search costs about 4,500
+      // evaluations per triangle): each within the tolerance, and the tessellator's figure
+      // for each the one the search finds.
+      const std::size_t stride = std::max<std::size_t>(1, t.mesh.triangles.size() / 1500);
+      auto reported = [&](const glm::dvec3(&p)[3], const glm::dvec2(&q)[3]) {
+        return triangleDeviation(patch, p, q);
+      };
+      const test::DeviationCheck check = test::checkDeviation(patch, t.mesh, stride, reported);
+      EXPECT_LE(check.worst, tol) << "seed=" << seed << " tol=" << tol;
+      // Both figures are distances to points of the surface, so upper bounds of the true
+      // distance; they agree to 2% of the tolerance.
+      EXPECT_LE(check.largestDisagreement, 0.02 * tol) << "seed=" << seed << " tol=" << tol;
     }
   }
 }
@@ -212,7 +238,7 @@ TEST(SurfaceTessellator, FixedResolutionGivesAGrid) {
     EXPECT_NEAR(uv.x * 8, std::round(uv.x * 8), 1e-12);
     EXPECT_NEAR(uv.y * 8, std::round(uv.y * 8), 1e-12);
   }
-  EXPECT_NEAR(t.maxDeviation, test::measuredDeviation(patch, t.mesh), 1e-12);
+  EXPECT_NEAR(t.maxDeviation, test::measuredDeviation(patch, t.mesh), 1e-9 * t.maxDeviation);
   // The sphere: 16 x 16 cells; at each pole the 16 triangles that collapse are dropped.
   const Tessellation sphere = tessellate(nurbsSphere(glm::dvec3(0.0), 1.0), resolution(16));
   EXPECT_EQ(sphere.mesh.triangleCount(), 2u * 16 * 16 - 2 * 16);

@@ -89,16 +89,18 @@ TEST(SurfaceTessellatorThreads, TheSameMeshBitForBitWithOneTwoAndFourThreads) {
   }
 }
 
-// The meshes flypath's serial tessellation loop gave before the patches ran in parallel
-// (main at 1105fd5, this test's models run through it), as FNV-1a fingerprints of their bytes.
+// The meshes of this test's models as FNV-1a fingerprints of their bytes (and deviation), as
+// the serial loop gives them: pinned when the patches began to run in parallel (main at
+// 1105fd5) and again when the deviation became geometric (rows laid out by the surface's
+// normal curvature), so any change to the meshes shows here first.
 // Rounding differs with FMA contraction (FLYPATH_NATIVE builds on CPUs with FMA), so such builds
 // skip the comparison.
 TEST(SurfaceTessellatorThreads, TheSameMeshAsTheSerialLoopBefore) {
 #if defined(__FMA__)
   GTEST_SKIP() << "built with FMA contraction (-march=native): other rounding than the reference";
 #endif
-  const std::uint64_t expected[] = {0x678048aa346d1fe6ull, 0xaaa8bd2dee51e64full,
-                                    0x3c73c8639d1ac311ull, 0xc3769885105f8db5ull};
+  const std::uint64_t expected[] = {0x76ca866e496ebf25ull, 0x32dafcee499b4a37ull,
+                                    0x270e52b1ae830a80ull, 0x4b2aa88599f2cd0cull};
   const std::vector<Model> all = models();
   for (std::size_t k = 0; k < all.size(); ++k) {
     const std::uint64_t got = fingerprint(withThreads(2, all[k].patches, all[k].options));
