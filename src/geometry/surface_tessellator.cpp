@@ -660,7 +660,8 @@ class PatchTessellator {
     // grid through the side vertices.
     bool plainAllowed = bottom.segments() == top.segments() && left.segments() == right.segments();
     double scale = 1.0;
-    double previous = HUGE_VAL;
+    double bestExcess = HUGE_VAL;
+    int bestAttempt = 0;
     for (int attempt = 0;; ++attempt) {
       const CellPlan plan = planCell(ua, ub, va, vb, density, scale);
       checkBudget(2.0 * (double(plan.across.size()) + 2.0) * (plan.widest + 1) +
@@ -677,18 +678,24 @@ class PatchTessellator {
       double worst = 0.0;
       for (std::size_t t = triangleMark; t < triangles_.size(); ++t)
         worst = std::max(worst, deviation(triangles_[t]));
-      // Done when within the tolerance; given up when refining stopped helping (by 2%: a deviation
-      // that is not interpolation error) or after kMaxRefinements.
+      // Done when within the tolerance; given up when refining stopped helping (two finer
+      // layouts in a row that did not bring the best excess over the tolerance down by 5%: a
+      // deviation that is not interpolation error) or after kMaxRefinements. A finer layout
+      // can come out a little worse than the one before (its rows and strips are placed
+      // anew), so one such step is not the end.
+      const double excess = worst - options_.tolerance;
+      if (!plain && excess < 0.95 * bestExcess) {
+        bestExcess = excess;
+        bestAttempt = attempt;
+      }
       if (worst <= std::max(options_.tolerance, noise_) || attempt == kMaxRefinements ||
-          (!plain && worst > 0.98 * previous)) {
+          (!plain && attempt - bestAttempt >= 2)) {
         maxDeviation_ = std::max(maxDeviation_, worst);
         return;
       }
-      if (!plain) {
-        previous = worst;
+      if (!plain)
         scale *=
             std::clamp(1.05 * std::sqrt(worst / (kInteriorShare * options_.tolerance)), 1.25, 4.0);
-      }
       plainAllowed = false;
       // Too coarse: throw this cell's interior away and try a finer layout.
       positions_.resize(vertexMark);
@@ -962,6 +969,7 @@ double distanceToSurface(const NurbsSurface& surface, const glm::dvec3& point, g
     const glm::dvec2 delta(-(b22 * g1 - a12 * g2) / det, -(b11 * g2 - a12 * g1) / det);
     // The step, halved until it comes closer (at most kProjectionHalvings times).
     bool closer = false;
+    const double previous = best;
     for (int halving = 0; halving <= kProjectionHalvings && !closer; ++halving) {
       const glm::dvec2 next = glm::clamp(param + std::ldexp(1.0, -halving) * delta, lo, hi);
       if (next == param) break;
@@ -974,7 +982,8 @@ double distanceToSurface(const NurbsSurface& surface, const glm::dvec3& point, g
         d = e;
       }
     }
-    if (!closer) break;
+    // Converged: the step changed the distance by less than a part in 10^9.
+    if (!closer || previous - best <= 1e-9 * previous) break;
   }
   return best;
 }
