@@ -23,7 +23,7 @@
 extern "C" {
 #endif
 
-#define FLYPATH_OIIO_ABI_VERSION 1u
+#define FLYPATH_OIIO_ABI_VERSION 2u
 #define FLYPATH_OIIO_MODULE_ENTRY "flypath_oiio_module"
 
 // What a function of the table reports.
@@ -99,9 +99,10 @@ typedef struct {
   float* (*allocate)(void* context, int width, int height, int channels);
 } FlypathOiioFloatSink;
 
-// A TextureSystem of the module's, and one texture in it.
+// A TextureSystem of the module's, one texture in it, and one thread's lookup state in it.
 typedef struct FlypathOiioTextures FlypathOiioTextures;
 typedef struct FlypathOiioTexture FlypathOiioTexture;
+typedef struct FlypathOiioTextureThread FlypathOiioTextureThread;
 
 typedef struct {
   uint32_t abiVersion;             // FLYPATH_OIIO_ABI_VERSION
@@ -142,11 +143,18 @@ typedef struct {
   // image; `message` is OpenImageIO's reason (possibly empty).
   int (*textureOpen)(FlypathOiioTextures* textures, const char* path, FlypathOiioTexture** texture,
                      int* channels, int* isFloat, FlypathOiioText* message);
+  // A Perthread of the TextureSystem's own (TextureSystem::create_thread_info), for the
+  // lookups of one thread at a time; NULL if it cannot be made. Destroyed before `textures`.
+  FlypathOiioTextureThread* (*textureThreadCreate)(FlypathOiioTextures* textures);
+  void (*textureThreadDestroy)(FlypathOiioTextures* textures, FlypathOiioTextureThread* thread);
   // TextureSystem::texture() with periodic wrap, bilinear within a MIP level and trilinear
   // between levels: `channels` (1, 3 or 4) values at (s, t) over the footprint ds x dt into
-  // `value`, which holds defaults for what the file lacks. Thread-safe; never fails.
-  void (*textureLookup)(FlypathOiioTextures* textures, FlypathOiioTexture* texture, int channels,
-                        float s, float t, float ds, float dt, float* value);
+  // `value`, which holds defaults for what the file lacks. `thread`: the calling thread's
+  // Perthread, or NULL (OIIO then finds the thread's own in thread-local storage, a little
+  // slower; the same values). Thread-safe; never fails.
+  void (*textureLookup)(FlypathOiioTextures* textures, FlypathOiioTexture* texture,
+                        FlypathOiioTextureThread* thread, int channels, float s, float t, float ds,
+                        float dt, float* value);
   // stat:find_tile_calls, stat:tiles_created, stat:cache_memory_used.
   void (*textureStats)(FlypathOiioTextures* textures, uint64_t* lookups, uint64_t* tilesCreated,
                        uint64_t* memoryBytes);

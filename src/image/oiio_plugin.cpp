@@ -37,6 +37,8 @@ const FlypathOiioModule* table() {
       &texturesCreate,
       &texturesDestroy,
       &textureOpen,
+      &textureThreadCreate,
+      &textureThreadDestroy,
       &textureLookup,
       &textureStats,
   };

@@ -28,8 +28,11 @@ FlypathOiioTextures* texturesCreate(float maxMemoryMB);
 void texturesDestroy(FlypathOiioTextures* textures);
 int textureOpen(FlypathOiioTextures* textures, const char* path, FlypathOiioTexture** texture,
                 int* channels, int* isFloat, FlypathOiioText* message);
-void textureLookup(FlypathOiioTextures* textures, FlypathOiioTexture* texture, int channels,
-                   float s, float t, float ds, float dt, float* value);
+FlypathOiioTextureThread* textureThreadCreate(FlypathOiioTextures* textures);
+void textureThreadDestroy(FlypathOiioTextures* textures, FlypathOiioTextureThread* thread);
+void textureLookup(FlypathOiioTextures* textures, FlypathOiioTexture* texture,
+                   FlypathOiioTextureThread* thread, int channels, float s, float t, float ds,
+                   float dt, float* value);
 void textureStats(FlypathOiioTextures* textures, uint64_t* lookups, uint64_t* tilesCreated,
                   uint64_t* memoryBytes);
 

@@ -21,6 +21,10 @@ OIIO::TextureSystem::TextureHandle* handleOf(FlypathOiioTexture* texture) {
   return reinterpret_cast<OIIO::TextureSystem::TextureHandle*>(texture);
 }
 
+OIIO::TextureSystem::Perthread* perthreadOf(FlypathOiioTextureThread* thread) {
+  return reinterpret_cast<OIIO::TextureSystem::Perthread*>(thread);
+}
+
 }  // namespace
 
 FlypathOiioTextures* texturesCreate(float maxMemoryMB) try {
@@ -72,8 +76,23 @@ int textureOpen(FlypathOiioTextures* textures, const char* path, FlypathOiioText
   return FLYPATH_OIIO_ENVIRONMENT;
 }
 
-void textureLookup(FlypathOiioTextures* textures, FlypathOiioTexture* texture, int channels,
-                   float s, float t, float ds, float dt, float* value) try {
+FlypathOiioTextureThread* textureThreadCreate(FlypathOiioTextures* textures) try {
+  return reinterpret_cast<FlypathOiioTextureThread*>(textures->system->create_thread_info());
+} catch (...) {
+  return nullptr;
+}
+
+void textureThreadDestroy(FlypathOiioTextures* textures, FlypathOiioTextureThread* thread) {
+  if (!thread) return;
+  try {
+    textures->system->destroy_thread_info(perthreadOf(thread));
+  } catch (...) {
+  }
+}
+
+void textureLookup(FlypathOiioTextures* textures, FlypathOiioTexture* texture,
+                   FlypathOiioTextureThread* thread, int channels, float s, float t, float ds,
+                   float dt, float* value) try {
   OIIO::TextureOpt options;
   options.swrap = OIIO::TextureOpt::WrapPeriodic;
   options.twrap = OIIO::TextureOpt::WrapPeriodic;
@@ -81,8 +100,8 @@ void textureLookup(FlypathOiioTextures* textures, FlypathOiioTexture* texture, i
   // trilinear between levels.
   options.interpmode = OIIO::TextureOpt::InterpBilinear;
   options.mipmode = OIIO::TextureOpt::MipModeTrilinear;
-  textures->system->texture(handleOf(texture), nullptr, options, s, t, ds, 0.0f, 0.0f, dt, channels,
-                            value);
+  textures->system->texture(handleOf(texture), perthreadOf(thread), options, s, t, ds, 0.0f, 0.0f,
+                            dt, channels, value);
 } catch (...) {
 }
 

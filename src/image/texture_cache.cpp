@@ -73,12 +73,31 @@ int TextureCache::open(const std::string& path, const SourceLoc& where, const st
   return int(impl_->textures.size() - 1);
 }
 
+TextureCache::ThreadContext::~ThreadContext() {
+  if (info_)
+    cache_.impl_->oiio->textureThreadDestroy(cache_.impl_->system,
+                                             static_cast<FlypathOiioTextureThread*>(info_));
+}
+
+std::unique_ptr<TextureCache::ThreadContext> TextureCache::threadContext() const {
+  // No texture open yet, so no TextureSystem: lookups without a context until there is one.
+  void* info = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (impl_->system) info = impl_->oiio->textureThreadCreate(impl_->system);
+  }
+  return std::unique_ptr<ThreadContext>(new ThreadContext(*this, info));
+}
+
 void TextureCache::lookup(int index, float s, float t, float ds, float dt, float rgb[3],
-                          float* alpha) const {
+                          float* alpha, ThreadContext* thread) const {
   const Impl::Texture& texture = impl_->textures[std::size_t(index)];
   float value[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   const int channels = texture.channels >= 4 ? 4 : (texture.channels >= 3 ? 3 : 1);
-  impl_->oiio->textureLookup(impl_->system, texture.handle, channels, s, t, ds, dt, value);
+  impl_->oiio->textureLookup(
+      impl_->system, texture.handle,
+      thread ? static_cast<FlypathOiioTextureThread*>(thread->info_) : nullptr, channels, s, t, ds,
+      dt, value);
   if (channels == 1) value[1] = value[2] = value[0];
   for (int c = 0; c < 3; ++c) rgb[c] = texture.srgb ? srgbToLinear(value[c]) : value[c];
   if (alpha) *alpha = channels == 4 ? value[3] : 1.0f;
@@ -94,6 +113,10 @@ TextureCache::Stats TextureCache::stats() const {
   stats.tilesCreated = created;
   stats.memoryBytes = std::size_t(memory);
   return stats;
+}
+
+bool TextureCache::hasAlpha(int texture) const {
+  return impl_->textures[std::size_t(texture)].channels >= 4;
 }
 
 int TextureCache::textureCount() const {

@@ -40,12 +40,34 @@ class TextureCache {
   int open(const std::string& path, const SourceLoc& where, const std::string& what,
            bool linear = false);
 
+  // What the lookups of one thread keep from call to call: OpenImageIO's per-thread info (its
+  // micro-cache of the tiles used last). Without one, every lookup first finds the calling
+  // thread's own in thread-local storage; a renderer's worker keeps one instead
+  // (TextureSystem::create_thread_info). Used by one thread at a time; it must not outlive
+  // its cache. The values looked up are the same with or without it.
+  class ThreadContext {
+   public:
+    ~ThreadContext();
+    ThreadContext(const ThreadContext&) = delete;
+    ThreadContext& operator=(const ThreadContext&) = delete;
+
+   private:
+    friend class TextureCache;
+    ThreadContext(const TextureCache& cache, void* info) : cache_(cache), info_(info) {}
+    const TextureCache& cache_;
+    void* info_;  // the module's FlypathOiioTextureThread (an OIIO Perthread), or null
+  };
+  std::unique_ptr<ThreadContext> threadContext() const;
+
   // The linear RGB of texture `texture` at (s, t) (s to the right, t down from the top row;
   // both wrap periodically), filtered over a footprint ds x dt in the same units (0: the
   // finest MIP level, bilinear). Also the texture's alpha (1 where it has none). Safe to call
-  // from any number of threads at once.
+  // from any number of threads at once, each with its own `thread` context or none.
   void lookup(int texture, float s, float t, float ds, float dt, float rgb[3],
-              float* alpha = nullptr) const;
+              float* alpha = nullptr, ThreadContext* thread = nullptr) const;
+
+  // Whether texture `texture` has an alpha channel (lookup() gives 1 for alpha where not).
+  bool hasAlpha(int texture) const;
 
   struct Stats {
     std::uint64_t lookups = 0;       // tile requests (OIIO's stat:find_tile_calls)

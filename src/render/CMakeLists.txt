@@ -8,6 +8,7 @@ add_library(flypath_render
   embree_scene.cpp
   environment_light.cpp
   frame_renderer.cpp
+  guided_cdf.cpp
   lens_camera.cpp
   light_sampling.cpp
   material_bsdf.cpp

@@ -135,7 +135,16 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
         buffers.uvs.data(), vertexCount, buffers.indices.data(), mesh.triangles.size());
 
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  if (material && needsSurfaceFilter(*material)) {
+  // A colour texture without alpha cuts nothing out (its alpha is 1), so it is not looked up
+  // per hit; a cut-out with no such texture and an opacity at or above the cutoff keeps every
+  // hit, so it needs no filter at all (Embree calls a filter for every candidate hit).
+  const int alphaTexture = material && textures && material->colorTexture >= 0 &&
+                                   textures->hasAlpha(material->colorTexture)
+                               ? material->colorTexture
+                               : -1;
+  const bool cutsOut = material && material->alphaMask &&
+                       (alphaTexture >= 0 || !(material->opacity >= material->alphaCutoff));
+  if (material && (cutsOut || !material->doubleSided)) {
     // Cut-outs and single-sided faces: hits are accepted or rejected by the filter, for
     // camera, bounce and shadow rays alike.
     buffers.filter = std::make_unique<SurfaceFilter>();
@@ -144,11 +153,11 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
     filter.indices = buffers.indices.data();
     filter.uvs = buffers.uvs.empty() ? nullptr : buffers.uvs.data();
     filter.textures = textures;
-    filter.alphaTexture = material->colorTexture;
+    filter.alphaTexture = alphaTexture;
     filter.alphaUv = material->colorUv;
     filter.opacity = material->opacity;
     filter.alphaCutoff = material->alphaCutoff;
-    filter.alphaMask = material->alphaMask;
+    filter.alphaMask = cutsOut;
     filter.cullBackFaces = !material->doubleSided;
     rtcSetGeometryUserData(geometry, buffers.filter.get());
     rtcSetGeometryIntersectFilterFunction(geometry, filterSurfaceHits);

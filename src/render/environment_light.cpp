@@ -15,17 +15,6 @@ namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
-// The index i with cdf[i] <= u < cdf[i + 1] and cdf[i + 1] > cdf[i], for u in [0, 1) and a
-// non-decreasing cdf from 0 to 1; and in `offset` where u lies between the two, in [0, 1).
-std::size_t sampleCdf(const float* cdf, std::size_t count, float u, float& offset) {
-  const float* after = std::upper_bound(cdf, cdf + count + 1, u);
-  std::size_t i = std::size_t(std::max<std::ptrdiff_t>(after - cdf - 1, 0));
-  i = std::min(i, count - 1);
-  const float width = cdf[i + 1] - cdf[i];
-  offset = width > 0.0f ? std::clamp((u - cdf[i]) / width, 0.0f, 0x1.fffffep-1f) : 0.0f;
-  return i;
-}
-
 }  // namespace
 
 EnvironmentLight::EnvironmentLight(const scene::Environment& environment, bool importanceSampled)
@@ -62,7 +51,7 @@ EnvironmentLight::EnvironmentLight(const scene::Environment& environment, bool i
                                std::to_string(i % std::size_t(width_)) + ", y " +
                                std::to_string(i / std::size_t(width_)) +
                                ") that is negative or not finite; radiance must be >= 0");
-    texels_[i] =
+    texels_[i].radiance =
         glm::vec3(float(p[0] * intensity), float(p[1] * intensity), float(p[2] * intensity));
   }
   if (!importanceSampled) return;
@@ -75,22 +64,21 @@ EnvironmentLight::EnvironmentLight(const scene::Environment& environment, bool i
     const double sinTheta = std::sin(std::numbers::pi * (y + 0.5) / height_);
     for (int x = 0; x < width_; ++x) {
       const std::size_t i = std::size_t(y) * std::size_t(width_) + std::size_t(x);
-      weight[i] = double(luminance(texels_[i])) * sinTheta;
+      weight[i] = double(luminance(texels_[i].radiance)) * sinTheta;
       rowSum[std::size_t(y)] += weight[i];
     }
     total += rowSum[std::size_t(y)];
   }
   if (!(total > 0.0)) return;  // black: nothing to sample
   sampled_ = true;
-  rowCdf_.resize(std::size_t(height_) + 1);
-  columnCdf_.resize(std::size_t(height_) * (std::size_t(width_) + 1));
-  density_.resize(count);
+  std::vector<float> rowCdf(std::size_t(height_) + 1);
+  std::vector<float> columnCdf(std::size_t(height_) * (std::size_t(width_) + 1));
   double running = 0.0;
-  rowCdf_[0] = 0.0f;
+  rowCdf[0] = 0.0f;
   for (int y = 0; y < height_; ++y) {
     running += rowSum[std::size_t(y)];
-    rowCdf_[std::size_t(y) + 1] = y + 1 == height_ ? 1.0f : float(running / total);
-    float* cdf = &columnCdf_[std::size_t(y) * (std::size_t(width_) + 1)];
+    rowCdf[std::size_t(y) + 1] = y + 1 == height_ ? 1.0f : float(running / total);
+    float* cdf = &columnCdf[std::size_t(y) * (std::size_t(width_) + 1)];
     double inRow = 0.0;
     cdf[0] = 0.0f;
     for (int x = 0; x < width_; ++x) {
@@ -99,9 +87,11 @@ EnvironmentLight::EnvironmentLight(const scene::Environment& environment, bool i
       cdf[x + 1] = rowSum[std::size_t(y)] > 0.0
                        ? (x + 1 == width_ ? 1.0f : float(inRow / rowSum[std::size_t(y)]))
                        : float(x + 1) / float(width_);
-      density_[i] = float(weight[i] * double(count) / total);
+      texels_[i].density = float(weight[i] * double(count) / total);
     }
   }
+  rowCdf_ = GuidedCdfs(std::move(rowCdf), 1, std::size_t(height_));
+  columnCdf_ = GuidedCdfs(std::move(columnCdf), std::size_t(height_), std::size_t(width_));
 }
 
 glm::vec2 EnvironmentLight::uvOf(const glm::vec3& dir) const {
@@ -134,7 +124,20 @@ glm::vec3 EnvironmentLight::radiance(const glm::vec3& dir) const {
       break;
   }
   const glm::vec2 uv = uvOf(dir);
-  return texels_[texelIndex(uv.x, uv.y)];
+  return texels_[texelIndex(uv.x, uv.y)].radiance;
+}
+
+glm::vec3 EnvironmentLight::radiance(const glm::vec3& dir, float& pdf) const {
+  if (kind_ != scene::Environment::Kind::Map) {
+    pdf = this->pdf(dir);
+    return radiance(dir);
+  }
+  const glm::vec2 uv = uvOf(dir);
+  const Texel& texel = texels_[texelIndex(uv.x, uv.y)];
+  pdf = 0.0f;
+  const float sinTheta = std::sqrt(dir.x * dir.x + dir.y * dir.y);
+  if (sampled_ && sinTheta > 0.0f) pdf = texel.density / (2.0f * kPi * kPi * sinTheta);
+  return texel.radiance;
 }
 
 bool EnvironmentLight::sample(float u, float v, LightSample& out) const {
@@ -152,18 +155,17 @@ bool EnvironmentLight::sample(float u, float v, LightSample& out) const {
     return true;
   }
   float dv, du;
-  const std::size_t row = sampleCdf(rowCdf_.data(), std::size_t(height_), v, dv);
-  const std::size_t column =
-      sampleCdf(&columnCdf_[row * (std::size_t(width_) + 1)], std::size_t(width_), u, du);
+  const std::size_t row = rowCdf_.sample(0, v, dv);
+  const std::size_t column = columnCdf_.sample(row, u, du);
   const float mapV = std::min((float(row) + dv) / float(height_), 0x1.fffffep-1f);
   const float mapU = std::min((float(column) + du) / float(width_), 0x1.fffffep-1f);
-  const std::size_t texel = row * std::size_t(width_) + column;
+  const Texel& texel = texels_[row * std::size_t(width_) + column];
   const float sinTheta = std::sin(kPi * mapV);
-  if (!(sinTheta > 0.0f) || !(density_[texel] > 0.0f)) return false;
+  if (!(sinTheta > 0.0f) || !(texel.density > 0.0f)) return false;
   out.wi = directionOf(mapU, mapV);
   out.distance = std::numeric_limits<float>::infinity();
-  out.pdf = density_[texel] / (2.0f * kPi * kPi * sinTheta);
-  out.radianceOverPdf = texels_[texel] / out.pdf;
+  out.pdf = texel.density / (2.0f * kPi * kPi * sinTheta);
+  out.radianceOverPdf = texel.radiance / out.pdf;
   return true;
 }
 
@@ -173,7 +175,7 @@ float EnvironmentLight::pdf(const glm::vec3& dir) const {
   const float sinTheta = std::sqrt(dir.x * dir.x + dir.y * dir.y);
   if (!(sinTheta > 0.0f)) return 0.0f;
   const glm::vec2 uv = uvOf(dir);
-  return density_[texelIndex(uv.x, uv.y)] / (2.0f * kPi * kPi * sinTheta);
+  return texels_[texelIndex(uv.x, uv.y)].density / (2.0f * kPi * kPi * sinTheta);
 }
 
 }  // namespace flypath::render

@@ -19,6 +19,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "render/guided_cdf.h"
 #include "render/light_sampling.h"
 #include "scene/scene.h"
 
@@ -40,6 +41,9 @@ class EnvironmentLight {
 
   // The radiance arriving along -dir, i.e. seen looking in the unit direction `dir`.
   glm::vec3 radiance(const glm::vec3& dir) const;
+  // radiance(dir) and pdf(dir) at once, from one mapping of the direction (a ray that escapes
+  // after a BSDF sample needs both); the same values.
+  glm::vec3 radiance(const glm::vec3& dir, float& pdf) const;
   // A direction toward the environment from (u, v) uniform in [0, 1); false where the
   // density is zero (a black map).
   bool sample(float u, float v, LightSample& out) const;
@@ -58,13 +62,18 @@ class EnvironmentLight {
   bool sampled_ = false;
   glm::vec3 color_{0.0f};  // Color: radiance x intensity
   int width_ = 0, height_ = 0;
-  std::vector<glm::vec3> texels_;  // radiance x intensity, row by row
-  float rotationTurns_ = 0.0f;     // rotation / 360
-  // Sampling: marginal CDF over rows (height + 1 values from 0 to 1), the conditional CDF of
-  // each row (width + 1 values each, from 0 to 1), and each texel's density p(u, v).
-  std::vector<float> rowCdf_;
-  std::vector<float> columnCdf_;
-  std::vector<float> density_;
+  // Each texel's radiance x intensity and its density p(u, v) (0 when not sampled), row by
+  // row: a sample reads both, so they share a cache line.
+  struct Texel {
+    glm::vec3 radiance{0.0f};
+    float density = 0.0f;
+  };
+  std::vector<Texel> texels_;
+  float rotationTurns_ = 0.0f;  // rotation / 360
+  // Sampling: the marginal CDF over rows (one table of height + 1 values from 0 to 1) and the
+  // conditional CDF of each row (height tables of width + 1 values from 0 to 1).
+  GuidedCdfs rowCdf_;
+  GuidedCdfs columnCdf_;
 };
 
 }  // namespace flypath::render

@@ -76,6 +76,7 @@ struct Surface {
 
 PathTracer::PathTracer(const SceneContext& scene)
     : scene_(scene),
+      textureThread_(scene.textures ? scene.textures->threadContext() : nullptr),
       paths_(kTileSize * kTileSize),
       sumRadiance_(kTileSize * kTileSize),
       sumCoverage_(kTileSize * kTileSize),
@@ -256,8 +257,11 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
   const std::uint32_t b = std::uint32_t(bounce);
   shadowRays_.clear();
   continuing_.clear();
+  ShadingMaterial textured;  // a textured material at one hit
+  sampleEnvironment(bounce);
 
-  for (const int index : active_) {
+  for (std::size_t k = 0; k < active_.size(); ++k) {
+    const int index = active_[k];
     Path& path = paths_[index];
     if (path.geomID == RTC_INVALID_GEOMETRY_ID) {
       // Escaped: the environment or background and any sun disc in that direction (for a
@@ -314,13 +318,12 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
     if (glm::dot(s.ns, ng) < 0.0f) s.ns = -s.ns;
     // An interpolated normal that faces away from the viewer has no meaningful hemisphere.
     if (glm::dot(s.ns, wo) <= 0.0f) s.ns = ng;
-    ShadingMaterial textured;
     if (base->textured() && g.uvs && scene_.textures) {
       // The ray cone's width at the hit (surface_textures.h: the footprint rule).
       const float cosine = std::max(std::abs(glm::dot(s.ng, path.direction)), 1e-3f);
       const float footprint = (path.travelled + path.t) * frame.pixelSpread / std::sqrt(cosine);
       textured = texturedMaterial(*scene_.textures, *base, g, path.primID, path.u, path.v,
-                                  footprint, s.ng, s.ns);
+                                  footprint, s.ng, s.ns, textureThread_.get());
       if (glm::dot(s.ns, wo) <= 0.0f) s.ns = ng;  // a normal map bent it away from the viewer
       base = &textured;
     }
@@ -383,11 +386,7 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
       const float choice = path.random.get1D(Dimension::EmitterChoice, b);
       if (lights.sampleEmitter(s.position, choice, u, v, light)) addLightSample(light);
     }
-    if (scene_.environment && scene_.environment->sampled()) {
-      float u, v;
-      path.random.get2D(Dimension::EnvironmentDirection, b, 0, u, v);
-      if (scene_.environment->sample(u, v, light)) addLightSample(light);
-    }
+    if (environmentSampled_[k]) addLightSample(environmentSamples_[k]);
 
     // The next bounce.
     if (!continues) continue;
@@ -414,14 +413,31 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
   }
 }
 
+void PathTracer::sampleEnvironment(int bounce) {
+  environmentSampled_.assign(active_.size(), 0);
+  if (!scene_.environment || !scene_.environment->sampled()) return;
+  environmentSamples_.resize(active_.size());
+  // One independent lookup per path, with nothing else in between, so that the processor
+  // overlaps their cache misses (a map's CDFs and texels are megabytes, read at random).
+  for (std::size_t k = 0; k < active_.size(); ++k) {
+    const Path& path = paths_[active_[k]];
+    if (path.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    float u, v;
+    path.random.get2D(Dimension::EnvironmentDirection, std::uint32_t(bounce), 0, u, v);
+    environmentSampled_[k] = scene_.environment->sample(u, v, environmentSamples_[k]);
+  }
+}
+
 glm::vec3 PathTracer::escapedRadiance(const glm::vec3& direction, float bsdfPdf) const {
   const EnvironmentLight* environment = scene_.environment;
   if (!environment || !environment->present()) return scene_.background;
-  const glm::vec3 radiance = environment->radiance(direction);
   // Weighted against the environment sample of the vertex the ray left (camera rays: 1).
-  if (bsdfPdf > 0.0f && environment->sampled())
-    return powerHeuristic(bsdfPdf, environment->pdf(direction)) * radiance;
-  return radiance;
+  if (bsdfPdf > 0.0f && environment->sampled()) {
+    float lightPdf;
+    const glm::vec3 radiance = environment->radiance(direction, lightPdf);
+    return powerHeuristic(bsdfPdf, lightPdf) * radiance;
+  }
+  return environment->radiance(direction);
 }
 
 void PathTracer::traceShadowRays(bool coherent) {

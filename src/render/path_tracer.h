@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -127,6 +128,9 @@ class PathTracer {
 
   void traceCameraRays(const FrameContext& frame, int sample, int x0, int y0, int x1, int y1);
   void shadeVertices(const FrameContext& frame, int bounce);
+  // The environment's light sample of every active path that hit a surface, before shading
+  // (its numbers depend only on the path's sample and the bounce).
+  void sampleEnvironment(int bounce);
   void traceShadowRays(bool coherent);
   void traceBounceRays();
   // What a ray leaving in the unit `direction` sees when it escapes: the environment, MIS-
@@ -134,10 +138,15 @@ class PathTracer {
   // rays), or the constant background.
   glm::vec3 escapedRadiance(const glm::vec3& direction, float bsdfPdf) const;
   const SceneContext& scene_;
+  // This worker's texture lookups' context (scene.textures), or null.
+  std::unique_ptr<image::TextureCache::ThreadContext> textureThread_;
   std::vector<Path> paths_;      // one per pixel of the tile, row by row
   std::vector<int> active_;      // paths whose ray has been traced and is to be shaded
   std::vector<int> continuing_;  // paths that go on to the next bounce
   std::vector<ShadowRay> shadowRays_;
+  // Per entry of active_: the environment's light sample, and whether there is one.
+  std::vector<LightSample> environmentSamples_;
+  std::vector<char> environmentSampled_;
   std::vector<glm::vec3> sumRadiance_;  // per pixel of the tile, over its samples
   std::vector<float> sumCoverage_;
   // AOVs per pixel of the tile: the nearest depth, and sums in double (exact for equal

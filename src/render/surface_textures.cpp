@@ -50,7 +50,8 @@ ShadingMaterial::UvMap uvMap(const scene::Material::TextureTransform& transform)
 ShadingMaterial texturedMaterial(const image::TextureCache& textures,
                                  const ShadingMaterial& material, const GeometryRecord& g,
                                  std::uint32_t primID, float u, float v, float worldFootprint,
-                                 const glm::vec3& ng, glm::vec3& ns) {
+                                 const glm::vec3& ng, glm::vec3& ns,
+                                 image::TextureCache::ThreadContext* thread) {
   const std::uint32_t* tri = g.indices + 3 * std::size_t(primID);
   const float w = 1.0f - u - v;
   const glm::vec2 uv0 = uvAt(g.uvs, tri[0]), uv1 = uvAt(g.uvs, tri[1]), uv2 = uvAt(g.uvs, tri[2]);
@@ -67,7 +68,7 @@ ShadingMaterial texturedMaterial(const image::TextureCache& textures,
     float s, t;
     applyUv(map, uv, s, t);
     const float width = footprint * uvMapStretch(map);
-    textures.lookup(texture, s, t, width, width, rgb);
+    textures.lookup(texture, s, t, width, width, rgb, nullptr, thread);
   };
 
   glm::vec3 color = material.color;
@@ -82,7 +83,11 @@ ShadingMaterial texturedMaterial(const image::TextureCache& textures,
     roughness *= std::clamp(rgb[1], 0.0f, 1.0f);
     metallic *= std::clamp(rgb[2], 0.0f, 1.0f);
   }
-  ShadingMaterial out = withSurface(material, color, roughness, metallic);
+  // The terms derived from roughness and metallic change only with a metallic-roughness map;
+  // without one, those of `material` are the ones withSurface would compute again.
+  ShadingMaterial out = material.metallicRoughnessTexture >= 0
+                            ? withSurface(material, color, roughness, metallic)
+                            : withColor(material, color);
   if (material.emissionTexture >= 0) {
     lookup(material.emissionTexture, material.emissionUv, rgb);
     out.emission *= glm::max(glm::vec3(rgb[0], rgb[1], rgb[2]), glm::vec3(0.0f));
@@ -112,10 +117,6 @@ ShadingMaterial texturedMaterial(const image::TextureCache& textures,
     if (length > 1e-12f && std::isfinite(length)) ns = side * (bent / length);
   }
   return out;
-}
-
-bool needsSurfaceFilter(const ShadingMaterial& material) {
-  return material.alphaMask || !material.doubleSided;
 }
 
 void filterSurfaceHits(const RTCFilterFunctionNArguments* args) {

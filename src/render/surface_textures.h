@@ -36,11 +36,13 @@ ShadingMaterial::UvMap uvMap(const scene::Material::TextureTransform& transform)
 // bent by the normal map in the tangent frame of `g` (render/tangent_frames.h), as glTF
 // defines it: n = normalize(x t + y b + z n) with x, y scaled by normalScale. On the back of
 // a two-sided face the whole frame turns with the normal. `worldFootprint` is the ray cone's
-// width at the hit (see above).
+// width at the hit (see above). Only the maps the material has are looked up, each once;
+// `thread`: the calling thread's texture context, or null.
 ShadingMaterial texturedMaterial(const image::TextureCache& textures,
                                  const ShadingMaterial& material, const GeometryRecord& g,
                                  std::uint32_t primID, float u, float v, float worldFootprint,
-                                 const glm::vec3& ng, glm::vec3& ns);
+                                 const glm::vec3& ng, glm::vec3& ns,
+                                 image::TextureCache::ThreadContext* thread = nullptr);
 
 // What the filter function of one triangle geometry needs; Embree's geometry user data.
 struct SurfaceFilter {
@@ -48,16 +50,13 @@ struct SurfaceFilter {
   const std::uint32_t* indices = nullptr;
   const float* uvs = nullptr;  // or null
   const image::TextureCache* textures = nullptr;
-  int alphaTexture = -1;  // the colour texture, whose alpha cuts out; or -1
+  int alphaTexture = -1;  // the colour texture, whose alpha cuts out; or -1 (none, or no alpha)
   ShadingMaterial::UvMap alphaUv;
   float opacity = 1.0f;
   float alphaCutoff = 0.5f;
-  bool alphaMask = false;
+  bool alphaMask = false;  // the material is a cut-out that can cut something out
   bool cullBackFaces = false;
 };
-
-// True when the material needs a filter: a cut-out, or single-sided.
-bool needsSurfaceFilter(const ShadingMaterial& material);
 
 // An Embree intersection and occlusion filter (RTCFilterFunctionN): rejects the hits where
 // the surface is cut out (alpha, the material's times the colour texture's at the finest MIP

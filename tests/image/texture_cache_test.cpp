@@ -7,7 +7,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -77,6 +79,53 @@ TEST_F(TextureCacheTest, EightBitFilesAreDecodedFromSrgbExactly) {
   EXPECT_GE(stats.hitRate(), 0.0);
   EXPECT_LE(stats.hitRate(), 1.0);
   EXPECT_GT(stats.memoryBytes, 0u);
+}
+
+// A renderer's worker passes its own per-thread context: the same values bit for bit as
+// lookups without one, from several threads at once, each with its own context.
+TEST_F(TextureCacheTest, ThreadContextsGiveTheSameValues) {
+  // 64 x 32 RGBA PNG with a pattern that varies per texel and channel.
+  std::vector<unsigned char> pixels;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 64; ++x)
+      for (int c = 0; c < 4; ++c)
+        pixels.push_back((unsigned char)((37 * x + 11 * y + 71 * c) % 256));
+  writeImage(folder_ / "pattern.png", 64, 32, 4, pixels, OIIO::TypeDesc::UINT8);
+  TextureCache cache;
+  const int id = cache.open((folder_ / "pattern.png").string(), SourceLoc{}, "t");
+  // Points and footprints from the finest MIP level to the coarsest.
+  struct Probe {
+    float s, t, width;
+  };
+  std::vector<Probe> probes;
+  for (int k = 0; k < 500; ++k)
+    probes.push_back({0.013f * float(k), 0.0071f * float(k * k % 997),
+                      k % 5 == 0 ? 0.0f : std::ldexp(1.0f, -(k % 9))});
+  std::vector<float> expected;
+  for (const Probe& p : probes) {
+    float rgb[3], alpha;
+    cache.lookup(id, p.s, p.t, p.width, p.width, rgb, &alpha);
+    expected.insert(expected.end(), {rgb[0], rgb[1], rgb[2], alpha});
+  }
+  std::vector<std::vector<float>> got(3);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    threads.emplace_back([&, i] {
+      const std::unique_ptr<TextureCache::ThreadContext> context = cache.threadContext();
+      for (int round = 0; round < 2; ++round)  // the second round from its micro-cache
+        for (const Probe& p : probes) {
+          float rgb[3], alpha;
+          cache.lookup(id, p.s, p.t, p.width, p.width, rgb, &alpha, context.get());
+          if (round == 1) got[i].insert(got[i].end(), {rgb[0], rgb[1], rgb[2], alpha});
+        }
+    });
+  for (std::thread& thread : threads) thread.join();
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    ASSERT_EQ(got[i].size(), expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k)
+      ASSERT_EQ(got[i][k], expected[k])
+          << "thread " << i << " probe " << k / 4 << " channel " << k % 4;
+  }
 }
 
 TEST_F(TextureCacheTest, FloatFilesAreLinearAndAWideFootprintAverages) {

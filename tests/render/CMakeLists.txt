@@ -3,6 +3,7 @@ if(FLYPATH_BUILD_TESTS)
     SOURCES
       aov_test.cpp
       environment_light_test.cpp
+      guided_cdf_test.cpp
       lens_camera_test.cpp
       material_bsdf_test.cpp
       pinhole_camera_test.cpp

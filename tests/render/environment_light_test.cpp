@@ -155,6 +155,28 @@ TEST(EnvironmentSampling, DensityIsNormalizedAndMatchesTheSamples) {
   }
 }
 
+// The tracer asks an escaping ray for both at once: the same values as asking twice.
+TEST(EnvironmentSampling, RadianceWithPdfIsRadianceAndPdf) {
+  scene::Environment map = mapEnvironment(16, 8, {0.1f, 0.2f, 0.3f});
+  setTexel(map, 3, 1, {30, 20, 10});
+  setTexel(map, 11, 0, {0, 0, 0});
+  map.rotationDegrees = 30.0;
+  const EnvironmentLight lights[] = {EnvironmentLight(map, true), EnvironmentLight(map, false),
+                                     EnvironmentLight(colorEnvironment({1, 2, 3}), true),
+                                     EnvironmentLight(colorEnvironment({1, 2, 3}), false),
+                                     EnvironmentLight()};
+  std::vector<glm::vec3> directions = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, -1, 0}};
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 80; ++j)
+      directions.push_back(glm::vec3(conventionDirection((j + 0.37) / 80, (i + 0.61) / 40)));
+  for (std::size_t l = 0; l < std::size(lights); ++l)
+    for (const glm::vec3& d : directions) {
+      float pdf = -1.0f;
+      EXPECT_EQ(lights[l].radiance(d, pdf), lights[l].radiance(d)) << "light " << l;
+      EXPECT_EQ(pdf, lights[l].pdf(d)) << "light " << l << " " << text(glm::dvec3(d));
+    }
+}
+
 TEST(EnvironmentSampling, ABlackMapDrawsNoSamples) {
   const EnvironmentLight light(mapEnvironment(4, 2, {0, 0, 0}), true);
   LightSample s;
