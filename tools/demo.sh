@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds flypath, and runs the main job: renders a short flythrough
 # of the bundled scene (flypath's own sky and textures) along the bundled timed waypoint path,
-# with depth of field and motion blur (every fourth frame at 512x288, about a minute and a half
-# on 2 cores), after validating the path and writing its per-frame cameras; then
+# with depth of field and motion blur (every fourth frame at 512x288 and 6 spp, under a minute
+# of rendering on 2 idle cores; the render's time is printed), after validating the path and
+# writing its per-frame cameras; then
 # writes the path's plot and a contact sheet beside the frames, and an MP4 where ffmpeg is
 # installed.
 set -euo pipefail
@@ -16,14 +17,18 @@ path="$root/paths/waypoints.yaml"
 scene="$root/scenes/demo.yaml"
 "$flypath" check "$path"
 "$flypath" sample "$path" -o "$out/flythrough.csv"
+# The render's wall and CPU time (bash's `time`, children included: ffmpeg too). On a shared
+# machine the CPU seconds / cores estimate the wall time on idle cores.
+TIMEFORMAT="demo: rendering took %R s wall, %U s user + %S s system CPU on $(nproc) cores"
 if command -v ffmpeg >/dev/null 2>&1; then
   # The video and its frames in one render: every fourth frame plays at 6 fps, in real time.
-  "$flypath" render "$scene" "$path" -o "$out/flythrough.mp4" --keep-frames "$out/frames" \
-    --frames 0-228x4 --fps 6 --size 512x288 --spp 8 --overwrite
+  time "$flypath" render "$scene" "$path" -o "$out/flythrough.mp4" --keep-frames "$out/frames" \
+    --frames 0-228x4 --fps 6 --size 512x288 --spp 6 --overwrite
 else
-  "$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-228x4 \
-    --size 512x288 --spp 8 --overwrite
+  time "$flypath" render "$scene" "$path" -o "$out/frames/frame_####.png" --frames 0-228x4 \
+    --size 512x288 --spp 6 --overwrite
 fi
+echo "demo: load average $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 minutes) after rendering"
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-plot.png"
 "$flypath" plot "$path" --scene "$scene" -o "$out/flythrough-view.html"
 "$flypath" preview "$scene" "$path" -o "$out/flythrough-sheet.png"
