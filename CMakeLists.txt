@@ -53,6 +53,25 @@ if(FLYPATH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Build time (CI builds cold, without a compiler cache, on 2 cores; README "Tests and
+# benchmarks"). Where no ccache is used, every target is a unity build: its sources are
+# compiled FLYPATH_UNITY_BATCH at a time as one translation unit, so the headers they share
+# (the standard library, GLM, nlohmann/json, fmt, CLI11, yaml-cpp) and the inline code they
+# instantiate are parsed and optimized once per batch instead of once per file. The flags are
+# the build type's (-O3 in Release): the same code, compiled in fewer pieces. A worktree built
+# through ccache compiles file by file by default (a change recompiles one file, not its
+# batch); -DFLYPATH_UNITY=ON there checks that a change keeps the unity build working.
+set(flypath_cold_build_default ON)
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(flypath_cold_build_default OFF)
+endif()
+option(FLYPATH_UNITY "Unity builds: each target's sources in batches" ${flypath_cold_build_default})
+set(FLYPATH_UNITY_BATCH 8 CACHE STRING "Sources per translation unit of a unity build")
+if(FLYPATH_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${FLYPATH_UNITY_BATCH})
+endif()
+
 add_subdirectory(src)
 
 # Tests and benchmarks live side by side under tests/, mirroring src/. Benchmarks are

@@ -10,11 +10,7 @@ set(FLYPATH_TEST_OPTIMIZATION "-O1" CACHE STRING
     "Optimization of the test sources in optimized builds (the libraries keep the build type's)")
 # ccache does not cache sources compiled with a precompiled header (without its pch_defines
 # sloppiness), so a build through ccache (the worktrees') compiles them on their own by default.
-set(flypath_pch_default ON)
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
-  set(flypath_pch_default OFF)
-endif()
-option(FLYPATH_TEST_PCH "One precompiled header for the test sources" ${flypath_pch_default})
+option(FLYPATH_TEST_PCH "One precompiled header for the test sources" ${flypath_cold_build_default})
 set(flypath_test_optimization
     "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${FLYPATH_TEST_OPTIMIZATION}>")
 set(flypath_test_pch_headers

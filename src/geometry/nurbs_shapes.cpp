@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "spline/finite.h"
 #include "spline/knots.h"
 
 namespace flypath::geometry {
@@ -22,10 +23,6 @@ constexpr double kCircleW[9] = {1, kCorner, 1, kCorner, 1, kCorner, 1, kCorner, 
 
 spline::KnotVector circleKnots() {
   return {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
-}
-
-bool finite(const glm::dvec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
 std::string number(double x) {
@@ -53,7 +50,7 @@ spline::NurbsSurface revolve(const spline::NurbsCurve& profile, const glm::dvec3
   if (auto problem = spline::curveProblem(profile))
     throw Error(where, "the profile curve is not valid: " + *problem);
   const double axisLength = glm::length(axisDirection);
-  if (!finite(axisOrigin) || !finite(axisDirection) || !(axisLength > 0.0))
+  if (!spline::isFinite(axisOrigin) || !spline::isFinite(axisDirection) || !(axisLength > 0.0))
     throw Error(where, "the axis of revolution must be finite with a non-zero direction");
   const glm::dvec3 axis = axisDirection / axisLength;
 
@@ -111,7 +108,7 @@ spline::NurbsSurface revolve(const spline::NurbsCurve& profile, const glm::dvec3
 }
 
 spline::NurbsSurface nurbsSphere(const glm::dvec3& center, double radius, const SourceLoc& where) {
-  if (!finite(center) || !std::isfinite(radius) || !(radius > 0.0))
+  if (!spline::isFinite(center) || !std::isfinite(radius) || !(radius > 0.0))
     throw Error(where, "the sphere's radius is " + number(radius) +
                            "; it must be finite and > 0 (and the centre finite)");
   spline::NurbsCurve semicircle;
@@ -127,7 +124,7 @@ spline::NurbsSurface nurbsSphere(const glm::dvec3& center, double radius, const 
 
 spline::NurbsSurface nurbsTorus(const glm::dvec3& center, double majorRadius, double minorRadius,
                                 const SourceLoc& where) {
-  if (!finite(center) || !std::isfinite(majorRadius) || !std::isfinite(minorRadius) ||
+  if (!spline::isFinite(center) || !std::isfinite(majorRadius) || !std::isfinite(minorRadius) ||
       !(minorRadius > 0.0) || !(majorRadius > minorRadius))
     throw Error(where, "the torus radii are " + number(majorRadius) + " and " +
                            number(minorRadius) + "; they must be finite with major > minor > 0");
@@ -160,8 +157,8 @@ spline::NurbsSurface bicubicTerrain(const std::vector<double>& heights, int coun
   if (heights.size() != std::size_t(countX) * std::size_t(countY))
     throw Error(where, "the height grid has " + std::to_string(heights.size()) + " heights; " +
                            std::to_string(countX) + " x " + std::to_string(countY) + " expected");
-  if (!finite(origin) || !std::isfinite(size.x) || !std::isfinite(size.y) || !(size.x > 0.0) ||
-      !(size.y > 0.0))
+  if (!spline::isFinite(origin) || !std::isfinite(size.x) || !std::isfinite(size.y) ||
+      !(size.x > 0.0) || !(size.y > 0.0))
     throw Error(where, "the terrain's size must be finite and > 0 in x and y");
   for (std::size_t k = 0; k < heights.size(); ++k)
     if (!std::isfinite(heights[k]))

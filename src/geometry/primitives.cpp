@@ -7,14 +7,11 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "spline/finite.h"
 
 namespace flypath::geometry {
 
 namespace {
-
-bool finite(const glm::dvec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
 
 std::string number(double x) {
   char buffer[32];
@@ -75,7 +72,7 @@ void orthonormalBasis(const glm::dvec3& n, glm::dvec3& t1, glm::dvec3& t2) {
 Tessellation sphereMesh(const glm::dvec3& center, double radius, const TessellationOptions& options,
                         const std::string& name, const SourceLoc& where) {
   if (auto problem = optionsProblem(options)) throw Error(where, *problem);
-  if (!finite(center) || !std::isfinite(radius) || !(radius > 0.0))
+  if (!spline::isFinite(center) || !std::isfinite(radius) || !(radius > 0.0))
     throw Error(where, "the sphere's radius is " + number(radius) +
                            "; it must be finite and > 0 (and the centre finite)");
   // Grid size: around and from pole to pole.
@@ -144,7 +141,7 @@ Tessellation sphereMesh(const glm::dvec3& center, double radius, const Tessellat
 Tessellation planeMesh(const glm::dvec3& center, const glm::dvec3& normal, double size,
                        int resolution, const std::string& name, const SourceLoc& where) {
   const double length = glm::length(normal);
-  if (!finite(center) || !finite(normal) || !(length > 0.0))
+  if (!spline::isFinite(center) || !spline::isFinite(normal) || !(length > 0.0))
     throw Error(where, "the plane's normal must be finite and not zero (and its centre finite)");
   if (!std::isfinite(size) || !(size > 0.0))
     throw Error(where, "the plane's size is " + number(size) + "; it must be finite and > 0");

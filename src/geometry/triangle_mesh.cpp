@@ -9,18 +9,11 @@
 #include <glm/matrix.hpp>
 
 #include "core/error.h"
+#include "spline/finite.h"
 
 namespace flypath::geometry {
 
 namespace {
-
-bool finite(const glm::dvec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
-bool finite(const glm::dvec2& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y);
-}
 
 std::string vectorText(const glm::dvec3& p) {
   char buffer[96];
@@ -72,7 +65,7 @@ double largestEigenvalue(const glm::dmat3& a) {
 }  // namespace
 
 bool isDegenerate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  if (!finite(a) || !finite(b) || !finite(c)) return true;
+  if (!spline::isFinite(a) || !spline::isFinite(b) || !spline::isFinite(c)) return true;
   const glm::dvec3 ab = b - a;
   const glm::dvec3 ac = c - a;
   const glm::dvec3 bc = c - b;
@@ -85,17 +78,17 @@ bool isDegenerate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
 std::optional<std::string> meshProblem(const TriangleMesh& mesh) {
   if (auto problem = structureProblem(mesh)) return problem;
   for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-    if (!finite(mesh.positions[i]))
+    if (!spline::isFinite(mesh.positions[i]))
       return "vertex " + std::to_string(i) + " has the non-finite position " +
              vectorText(mesh.positions[i]) + "; positions must be finite";
   for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
     const glm::dvec3& n = mesh.normals[i];
-    if (!finite(n) || !(std::abs(glm::length(n) - 1.0) <= 1e-6))
+    if (!spline::isFinite(n) || !(std::abs(glm::length(n) - 1.0) <= 1e-6))
       return "vertex " + std::to_string(i) + " has the normal " + vectorText(n) +
              "; normals must be finite and of unit length";
   }
   for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
-    if (!finite(mesh.uvs[i]))
+    if (!spline::isFinite(mesh.uvs[i]))
       return "vertex " + std::to_string(i) +
              " has non-finite texture coordinates; they must be finite";
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -138,7 +131,7 @@ void computeVertexNormals(TriangleMesh& mesh) {
   std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
   for (const glm::uvec3& t : mesh.triangles) {
     const glm::dvec3 n = faceNormalTimesTwoArea(mesh, t);
-    if (!finite(n)) continue;
+    if (!spline::isFinite(n)) continue;
     for (int k = 0; k < 3; ++k) sums[t[k]] += n;
   }
   for (glm::dvec3& n : sums) {
@@ -167,7 +160,7 @@ MeshRepair removeDegenerateTriangles(TriangleMesh& mesh) {
     for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
       const glm::dvec3& n = mesh.normals[i];
       const double length = glm::length(n);
-      if (finite(n) && length > 1e-30 && std::isfinite(length))
+      if (spline::isFinite(n) && length > 1e-30 && std::isfinite(length))
         mesh.normals[i] = n / length;
       else
         broken.push_back(i);
@@ -185,7 +178,7 @@ MeshRepair removeDegenerateTriangles(TriangleMesh& mesh) {
     }
   }
   for (glm::dvec2& uv : mesh.uvs)
-    if (!finite(uv)) {
+    if (!spline::isFinite(uv)) {
       uv = glm::dvec2(0.0);
       ++repair.repairedUvs;
     }

@@ -23,3 +23,7 @@ target_include_directories(flypath_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_render
   PUBLIC flypath_scene flypath_geometry flypath_path flypath_core flypath_glm
   PRIVATE flypath_image embree TBB::tbb flypath_warnings)
+# Unity builds (top-level CMakeLists.txt): these two each define the file-local kPi that
+# environment_light.cpp defines, so they are compiled on their own.
+set_source_files_properties(light_sampling.cpp material_bsdf.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

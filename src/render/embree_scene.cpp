@@ -8,14 +8,11 @@
 #include "core/error.h"
 #include "render/surface_textures.h"
 #include "render/tangent_frames.h"
+#include "spline/finite.h"
 
 namespace flypath::render {
 
 namespace {
-
-bool finite(const glm::dvec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
 
 [[noreturn]] void objectError(const scene::SceneObject& object, const std::string& message) {
   throw Error(object.source, "object '" + object.name + "': " + message);
@@ -87,7 +84,7 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
   for (std::size_t v = 0; v < vertexCount; ++v) {
     const glm::dvec3& p = mesh.positions[v];
     // Embree silently drops primitives with a non-finite corner; say so instead.
-    if (!finite(p))
+    if (!spline::isFinite(p))
       objectError(object, "vertex " + std::to_string(v) +
                               " has a non-finite position; positions must be finite");
     const glm::vec3 q(p);
@@ -113,7 +110,7 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
     for (std::size_t v = 0; v < vertexCount; ++v) {
       // A broken normal becomes 0, which shading replaces by the geometric normal.
       const glm::dvec3& n = mesh.normals[v];
-      const bool usable = finite(n) && glm::length(n) > 1e-12;
+      const bool usable = spline::isFinite(n) && glm::length(n) > 1e-12;
       const glm::vec3 unit = usable ? glm::vec3(glm::normalize(n)) : glm::vec3(0.0f);
       buffers.normals[3 * v + 0] = unit.x;
       buffers.normals[3 * v + 1] = unit.y;
@@ -186,7 +183,8 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
 
 void EmbreeScene::addSphere(RTCDevice device, const scene::SceneObject& object, int objectIndex) {
   const scene::SceneObject::Sphere& sphere = *object.sphere;
-  if (!finite(sphere.center)) objectError(object, "the sphere's centre is not finite; it must be");
+  if (!spline::isFinite(sphere.center))
+    objectError(object, "the sphere's centre is not finite; it must be");
   if (!(std::isfinite(sphere.radius) && sphere.radius > 0.0))
     objectError(object, "the sphere's radius is " + std::to_string(sphere.radius) +
                             "; it must be finite and > 0");

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "render/sampling_warps.h"
+#include "spline/finite.h"
 
 namespace flypath::render {
 
@@ -19,10 +20,6 @@ constexpr float kPi = std::numbers::pi_v<float>;
 glm::vec3 vertex(const GeometryRecord& g, std::uint32_t index) {
   const float* p = g.positions + 3 * std::size_t(index);
   return glm::vec3(p[0], p[1], p[2]);
-}
-
-bool finite(const glm::dvec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
 }  // namespace
@@ -36,12 +33,13 @@ LightSampler::LightSampler(const scene::Scene& scene, EmbreeScene& embreeScene,
     };
     if (!(std::isfinite(light.intensity) && light.intensity >= 0.0))
       fail("the intensity is " + std::to_string(light.intensity) + "; it must be finite and >= 0");
-    if (!finite(light.color) || light.color.x < 0.0 || light.color.y < 0.0 || light.color.z < 0.0)
+    if (!spline::isFinite(light.color) || light.color.x < 0.0 || light.color.y < 0.0 ||
+        light.color.z < 0.0)
       fail("the colour has a negative or non-finite component; it must be finite and >= 0");
     const glm::vec3 power = glm::vec3(light.color * light.intensity);
     if (light.type == scene::LightType::Sun) {
       const double length = glm::length(light.direction);
-      if (!(finite(light.direction) && length > 1e-12))
+      if (!(spline::isFinite(light.direction) && length > 1e-12))
         fail("the sun's direction is zero or not finite; it must be a non-zero vector");
       if (!(light.angleDegrees >= 0.0 && light.angleDegrees <= 90.0))
         fail("the sun's angle is " + std::to_string(light.angleDegrees) +
@@ -65,7 +63,7 @@ LightSampler::LightSampler(const scene::Scene& scene, EmbreeScene& embreeScene,
       }
       suns_.push_back(sun);
     } else {
-      if (!finite(light.position)) fail("the position is not finite; it must be");
+      if (!spline::isFinite(light.position)) fail("the position is not finite; it must be");
       points_.push_back(Point{glm::vec3(light.position), power});
     }
   }

@@ -10,6 +10,7 @@
 #include "render/sampling_warps.h"
 #include "render/surface_textures.h"
 #include "render/triangle_hit.h"
+#include "spline/finite.h"
 
 namespace flypath::render {
 
@@ -30,10 +31,6 @@ float maxAbs(const glm::vec3& v) {
 
 float maxComponent(const glm::vec3& v) {
   return std::max(v.x, std::max(v.y, v.z));
-}
-
-bool finite(const glm::vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
 glm::vec3 readVec3(const float* p) {
@@ -128,7 +125,7 @@ void PathTracer::renderTile(const FrameContext& frame, int x0, int y0, int x1, i
     for (int i = 0; i < kTileSize * kTileSize; ++i) {
       const Path& path = paths_[i];
       if (!path.inside) continue;
-      if (finite(path.radiance))
+      if (spline::isFinite(path.radiance))
         sumRadiance_[i] += path.radiance;
       else
         ++rays_.droppedSamples;  // a numerical accident must not spread as NaN

@@ -7,16 +7,11 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "spline/finite.h"
 
 namespace flypath::render {
 
-namespace {
-
-bool finite(const glm::dvec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 PinholeCamera::PinholeCamera(const path::CameraFrame& frame, double fovYDegrees, int width,
                              int height)
@@ -28,7 +23,8 @@ PinholeCamera::PinholeCamera(const path::CameraFrame& frame, double fovYDegrees,
   if (width < 1 || height < 1)
     throw Error(where, "the image is " + std::to_string(width) + "x" + std::to_string(height) +
                            " pixels; both sides must be >= 1");
-  if (!finite(frame.position) || !finite(frame.gaze) || !finite(frame.up))
+  if (!spline::isFinite(frame.position) || !spline::isFinite(frame.gaze) ||
+      !spline::isFinite(frame.up))
     throw Error(where, "frame " + std::to_string(frame.frame) +
                            " has a non-finite camera position, gaze or up vector");
   // Re-orthonormalize: the path gives unit, orthogonal vectors up to rounding, and the image

@@ -13,7 +13,7 @@ namespace flypath::render {
 
 namespace {
 
-glm::vec3 vec3At(const float* p, std::size_t i) {
+glm::vec3 attributeAt(const float* p, std::size_t i) {
   return glm::vec3(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
 }
 
@@ -36,7 +36,7 @@ std::vector<float> vertexTangents(const float* positions, const float* normals, 
     glm::vec3 p[3];
     glm::vec2 uv[3];
     for (int k = 0; k < 3; ++k) {
-      p[k] = vec3At(positions, tri[k]);
+      p[k] = attributeAt(positions, tri[k]);
       uv[k] = glm::vec2(uvs[2 * tri[k]], uvs[2 * tri[k] + 1]);
     }
     // dp/du and dp/dv of the triangle's affine map from texture coordinates to positions.
@@ -51,14 +51,15 @@ std::vector<float> vertexTangents(const float* positions, const float* normals, 
       const float la = glm::length(a), lb = glm::length(b);
       if (!(la > 0.0f && lb > 0.0f)) continue;
       const float angle = std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f));
-      const glm::vec3 n = normals ? vec3At(normals, tri[k]) : glm::normalize(glm::cross(e1, e2));
+      const glm::vec3 n =
+          normals ? attributeAt(normals, tri[k]) : glm::normalize(glm::cross(e1, e2));
       tangentSum[tri[k]] += angle * projectedUnit(dpdu, n);
       bitangentSum[tri[k]] += angle * projectedUnit(dpdv, n);
     }
   }
   std::vector<float> out(4 * vertexCount);
   for (std::size_t v = 0; v < vertexCount; ++v) {
-    glm::vec3 n = normals ? vec3At(normals, v) : glm::vec3(0.0f, 0.0f, 1.0f);
+    glm::vec3 n = normals ? attributeAt(normals, v) : glm::vec3(0.0f, 0.0f, 1.0f);
     if (!(glm::length(n) > 0.0f)) n = glm::vec3(0.0f, 0.0f, 1.0f);
     glm::vec3 t = projectedUnit(tangentSum[v], n);
     float sign = 1.0f;

@@ -11,7 +11,7 @@ namespace flypath::sequence {
 
 namespace {
 
-std::string_view trim(std::string_view text) {
+std::string_view trimBlanks(std::string_view text) {
   while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
   while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
   return text;
@@ -19,7 +19,7 @@ std::string_view trim(std::string_view text) {
 
 // A whole-text non-negative int, or nothing (signs, other characters, overflow).
 std::optional<int> parseCount(std::string_view text) {
-  text = trim(text);
+  text = trimBlanks(text);
   if (text.empty() || text.front() < '0' || text.front() > '9') return std::nullopt;
   int value = 0;
   const auto [end, code] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -30,7 +30,7 @@ std::optional<int> parseCount(std::string_view text) {
 }  // namespace
 
 Shard parseShard(std::string_view text, const SourceLoc& loc) {
-  const std::string quoted = "'" + std::string(trim(text)) + "'";
+  const std::string quoted = "'" + std::string(trimBlanks(text)) + "'";
   const size_t slash = text.find('/');
   const std::optional<int> index =
       slash == std::string_view::npos ? std::nullopt : parseCount(text.substr(0, slash));

@@ -4,16 +4,13 @@
 #include <cmath>
 
 #include "spline/basis.h"
+#include "spline/finite.h"
 #include "spline/number_text.h"
 #include "spline/numeric_range.h"
 
 namespace flypath::spline {
 
 namespace {
-
-bool isFinite(const glm::dvec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
 
 std::optional<std::string> pointsProblem(const std::vector<glm::dvec3>& points) {
   for (size_t k = 0; k < points.size(); ++k)

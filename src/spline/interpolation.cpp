@@ -9,15 +9,12 @@
 
 #include "spline/banded_system.h"
 #include "spline/basis.h"
+#include "spline/finite.h"
 #include "spline/knot_insertion.h"
 
 namespace flypath::spline {
 
 namespace {
-
-bool isFinite(const glm::dvec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
 
 // One interpolation condition: P(u) = value (derivative 0) or P'(u) = value (derivative 1).
 struct Condition {

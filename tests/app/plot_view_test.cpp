@@ -20,19 +20,19 @@ namespace {
 using namespace flypath::testing;
 using Json = nlohmann::json;
 
-std::string sourceFile(const std::string& relative) {
+std::string repoFile(const std::string& relative) {
   return std::string(FLYPATH_SOURCE_DIR) + "/" + relative;
 }
 
-bool contains(const std::string& text, const std::string& part) {
+bool hasText(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-std::vector<std::string> temporaryFiles(const fs::path& folder) {
+std::vector<std::string> leftoverTemporaryFiles(const fs::path& folder) {
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(folder)) {
     const std::string name = entry.path().filename().string();
-    if (name[0] == '.' && contains(name, ".tmp-")) names.push_back(name);
+    if (name[0] == '.' && hasText(name, ".tmp-")) names.push_back(name);
   }
   return names;
 }
@@ -81,22 +81,22 @@ class PlotView : public FlypathCli {
     args.insert(args.end(), extra.begin(), extra.end());
     return run(args);
   }
-  std::string demoScene() const { return sourceFile("scenes/demo.yaml"); }
+  std::string demoScene() const { return repoFile("scenes/demo.yaml"); }
 };
 
 TEST_F(PlotView, WritesOneSelfContainedPage) {
   const RunResult r =
       plot(examplePath("flythrough.yaml"), work_ / "view.html", {"--scene", demoScene()});
   ASSERT_EQ(r.status, 0) << describe(r);
-  EXPECT_TRUE(contains(r.err, "wrote the 3D view of")) << r.err;
+  EXPECT_TRUE(hasText(r.err, "wrote the 3D view of")) << r.err;
   EXPECT_EQ(workFiles(), std::set<std::string>{"view.html"});
   const std::string html = readFile(work_ / "view.html");
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u) << html.substr(0, 100);
   EXPECT_EQ(html.substr(html.size() - 8), "</html>\n");
   // three.js r111 and its orbit controls are inside, and the page's script.
-  EXPECT_TRUE(contains(html, "REVISION=\"111\""));
-  EXPECT_TRUE(contains(html, "OrbitControls"));
-  EXPECT_TRUE(contains(html, "flypath-view ready"));
+  EXPECT_TRUE(hasText(html, "REVISION=\"111\""));
+  EXPECT_TRUE(hasText(html, "OrbitControls"));
+  EXPECT_TRUE(hasText(html, "flypath-view ready"));
   const Json data = viewData(html);
   ASSERT_TRUE(data.is_object());
   EXPECT_EQ(data["format"], "flypath-view 1");
@@ -118,7 +118,7 @@ TEST_F(PlotView, HasNoExternalUrlAndForbidsLoadingAny) {
   for (auto it = std::sregex_iterator(html.begin(), html.end(), attribute);
        it != std::sregex_iterator(); ++it) {
     const std::string value = (*it)[2];
-    EXPECT_FALSE(contains(value, "//")) << it->str();
+    EXPECT_FALSE(hasText(value, "//")) << it->str();
     EXPECT_FALSE(std::regex_search(value, std::regex("^[a-z]+:", std::regex::icase))) << it->str();
   }
   const std::size_t style = html.find("<style>");
@@ -128,7 +128,7 @@ TEST_F(PlotView, HasNoExternalUrlAndForbidsLoadingAny) {
   EXPECT_FALSE(std::regex_search(css, std::regex(R"(@import)", std::regex::icase))) << css;
   // The content security policy lets the page load nothing from anywhere.
   EXPECT_TRUE(
-      contains(html, "http-equiv=\"Content-Security-Policy\" content=\"default-src 'none';"));
+      hasText(html, "http-equiv=\"Content-Security-Policy\" content=\"default-src 'none';"));
   // "://" appears only in the inlined three.js, in an XML namespace name, a citation inside a
   // shader comment and the authors' credits of OrbitControls.js, none of them loaded.
   const std::set<std::string> known = {
@@ -193,8 +193,8 @@ TEST_F(PlotView, SceneIsDecimatedToTheBudgetAndStaysCloseToIt) {
   const RunResult r = plot(examplePath("flythrough.yaml"), work_ / "view.html",
                            {"--scene", demoScene(), "--max-triangles", std::to_string(budget)});
   ASSERT_EQ(r.status, 0) << describe(r);
-  EXPECT_TRUE(contains(r.err, "decimating the scene's")) << r.err;
-  EXPECT_TRUE(contains(r.err, "to at most 20,000 (--max-triangles)")) << r.err;
+  EXPECT_TRUE(hasText(r.err, "decimating the scene's")) << r.err;
+  EXPECT_TRUE(hasText(r.err, "to at most 20,000 (--max-triangles)")) << r.err;
   const std::string html = readFile(work_ / "view.html");
   const Json data = viewData(html);
   const std::vector<flypath::geometry::TriangleMesh> meshes = viewMeshes(html, data);
@@ -267,8 +267,8 @@ TEST_F(PlotView, WrittenWholeOrNotAtAll) {
   writeFile(work_ / "blocker", "");
   const RunResult blocked = plot(examplePath("orbit.yaml"), work_ / "blocker" / "view.html");
   EXPECT_EQ(blocked.status, 1) << describe(blocked);
-  EXPECT_TRUE(contains(blocked.err, (work_ / "blocker" / "view.html").string() +
-                                        ": error: cannot write"))
+  EXPECT_TRUE(
+      hasText(blocked.err, (work_ / "blocker" / "view.html").string() + ": error: cannot write"))
       << blocked.err;
   fs::remove(work_ / "blocker");
   EXPECT_TRUE(workFiles().empty());
@@ -279,16 +279,16 @@ TEST_F(PlotView, WrittenWholeOrNotAtAll) {
   writeFile(badPath, readFile(examplePath("orbit.yaml")) + "speeed: 3\n");
   const RunResult r1 = plot(badPath.string(), work_ / "view.html");
   EXPECT_EQ(r1.status, 2) << describe(r1);
-  EXPECT_TRUE(contains(r1.err, badPath.string() + ":")) << r1.err;
-  EXPECT_TRUE(contains(r1.err, "error: unknown key 'speeed'")) << r1.err;
+  EXPECT_TRUE(hasText(r1.err, badPath.string() + ":")) << r1.err;
+  EXPECT_TRUE(hasText(r1.err, "error: unknown key 'speeed'")) << r1.err;
   const fs::path badScene = work_ / "bad-scene.yaml";
   writeFile(badScene, "objects:\n  - {type: sphere, center: [0, 0, 0], radius: -1}\n");
   const RunResult r2 =
       plot(examplePath("orbit.yaml"), work_ / "view.html", {"--scene", badScene.string()});
   EXPECT_EQ(r2.status, 2) << describe(r2);
-  EXPECT_TRUE(contains(r2.err, badScene.string() + ":2:")) << r2.err;
+  EXPECT_TRUE(hasText(r2.err, badScene.string() + ":2:")) << r2.err;
   EXPECT_EQ(readFile(work_ / "view.html"), before);
-  EXPECT_TRUE(temporaryFiles(work_).empty());
+  EXPECT_TRUE(leftoverTemporaryFiles(work_).empty());
 }
 
 TEST_F(PlotView, OptionsThatDoNotApplyAreErrors) {
@@ -306,25 +306,25 @@ TEST_F(PlotView, OptionsThatDoNotApplyAreErrors) {
   for (const std::string bad : {"0", "-5", "many", "1.5"}) {
     const RunResult r = plot(examplePath("orbit.yaml"), work_ / "v.html", {"--max-triangles", bad});
     EXPECT_EQ(r.status, 2) << bad << "\n" << describe(r);
-    EXPECT_TRUE(contains(r.err, "--max-triangles")) << r.err;
+    EXPECT_TRUE(hasText(r.err, "--max-triangles")) << r.err;
   }
   const RunResult ext = plot(examplePath("orbit.yaml"), work_ / "v.jpg");
   EXPECT_EQ(ext.status, 2) << describe(ext);
-  EXPECT_TRUE(contains(ext.err,
-                       "a plot is written as .png, .svg or .pdf, or as .html for the 3D "
-                       "view"))
+  EXPECT_TRUE(hasText(ext.err,
+                      "a plot is written as .png, .svg or .pdf, or as .html for the 3D "
+                      "view"))
       << ext.err;
   EXPECT_TRUE(workFiles().empty());
-  EXPECT_TRUE(temporaryFiles(work_).empty());
+  EXPECT_TRUE(leftoverTemporaryFiles(work_).empty());
 }
 
 TEST_F(PlotView, HelpDescribesTheView) {
   const RunResult r = run({"plot", "--help"});
   ASSERT_EQ(r.status, 0) << describe(r);
   const std::string help = r.out + r.err;
-  EXPECT_TRUE(contains(help, "--max-triangles")) << help;
-  EXPECT_TRUE(contains(help, ".html")) << help;
-  EXPECT_TRUE(contains(help, "view.html#frame=40&view=camera")) << help;
+  EXPECT_TRUE(hasText(help, "--max-triangles")) << help;
+  EXPECT_TRUE(hasText(help, ".html")) << help;
+  EXPECT_TRUE(hasText(help, "view.html#frame=40&view=camera")) << help;
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ ExrFrame readExr(const fs::path& file) {
   return frame;
 }
 
-bool onPath(const std::string& program) {
+bool programOnPath(const std::string& program) {
   return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
 }
 
@@ -88,7 +88,7 @@ TEST_F(RenderExrFrames, PizFramesAreByteIdenticalAcrossThreadsAndShards) {
 }
 
 TEST_F(RenderExrFrames, FfmpegsOwnExrDecoderReadsThePizFrameAsOpenImageIoDoes) {
-  if (!onPath("ffmpeg"))
+  if (!programOnPath("ffmpeg"))
     GTEST_SKIP() << "ffmpeg not installed (apt-get install ffmpeg): its EXR decoder not tried";
   renderInto("default", {"--frames", "1"});
   const fs::path frame = work_ / "default" / "f_001.exr";

@@ -53,8 +53,8 @@ TEST(PlyHeader, NamesTheBadLine) {
 
 // The regression input itself, through importMesh: a located error at once, no hang.
 TEST(PlyHeader, ImportMeshRefusesTheHangingFileWithALocatedError) {
-  const std::string file = std::string(FLYPATH_SOURCE_DIR) +
-                           "/tests/fuzz/regressions/mesh_ply/hang-assimp-header-without-end";
+  const std::string file =
+      FLYPATH_SOURCE_DIR "/tests/fuzz/regressions/mesh_ply/hang-assimp-header-without-end";
   // importMesh takes .ply files only: copy it under that extension.
   const std::string copy = ::testing::TempDir() + "flypath_hang_header.ply";
   {

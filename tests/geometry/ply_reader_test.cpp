@@ -49,7 +49,7 @@ class PlyReader : public ::testing::Test {
   fs::path folder_;
 };
 
-const char* kAsciiHeader =
+const std::string kAsciiHeader =
     "ply\nformat ascii 1.0\ncomment two triangles\nelement vertex 4\nproperty float x\n"
     "property float y\nproperty float z\nproperty uchar red\nelement face 1\n"
     "property list uchar int vertex_indices\nend_header\n";
@@ -137,17 +137,17 @@ TEST_F(PlyReader, MalformedFilesAreLocatedErrors) {
                 "line 2: 'format ascii 2.0' is not 'format "
                 "ascii|binary_little_endian|binary_big_endian 1.0'");
   EXPECT_EQ(
-      errorOf(std::string(kAsciiHeader) + "0 0 0 255\n1 zero 0 0\n"),
+      errorOf(kAsciiHeader + "0 0 0 255\n1 zero 0 0\n"),
       prefix() + "line 13, column 3: the vertex element's row 2 of 4, y: 'zero' is not a number");
-  EXPECT_EQ(errorOf(std::string(kAsciiHeader) + "0 0 0 255\n1 0 0 0\n1 1 0 0\n0 1 0 0\n3 0 1 4\n"),
+  EXPECT_EQ(errorOf(kAsciiHeader + "0 0 0 255\n1 0 0 0\n1 1 0 0\n0 1 0 0\n3 0 1 4\n"),
             prefix() +
                 "line 16, column 8: the face element's row 1 of 1 refers to vertex 4; the file "
                 "has 4 vertices (0-based)");
-  EXPECT_EQ(errorOf(std::string(kAsciiHeader) + "0 0 0 255\n1 0 0\n"),
+  EXPECT_EQ(errorOf(kAsciiHeader + "0 0 0 255\n1 0 0\n"),
             prefix() +
                 "line 13, column 6: the vertex element's row 2 of 4, red: the line ends early; "
                 "the header promises more values");
-  EXPECT_EQ(errorOf(std::string(kAsciiHeader) + "0 0 0 255\n1 0 0 0\n"),
+  EXPECT_EQ(errorOf(kAsciiHeader + "0 0 0 255\n1 0 0 0\n"),
             prefix() +
                 "line 14, column 1: the vertex element's row 3 of 4: the file ends here; the "
                 "header promises 4 rows");

@@ -12,7 +12,7 @@
 namespace flypath::geometry {
 namespace {
 
-TessellationOptions tolerance(double t) {
+TessellationOptions toleranceOptions(double t) {
   TessellationOptions options;
   options.tolerance = t;
   return options;
@@ -25,7 +25,7 @@ TEST(Primitives, SphereMeshStaysWithinTheTolerance) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::size_t previous = 0;
   for (double tol : {1e-1, 1e-2, 1e-3}) {
-    const Tessellation t = sphereMesh(center, radius, tolerance(tol), "ball");
+    const Tessellation t = sphereMesh(center, radius, toleranceOptions(tol), "ball");
     ASSERT_FALSE(meshProblem(t.mesh)) << *meshProblem(t.mesh);
     EXPECT_LE(t.maxDeviation, tol);
     EXPECT_GT(t.maxDeviation, 0.5 * tol) << "not much finer than needed";

@@ -19,7 +19,7 @@
 namespace flypath::geometry {
 namespace {
 
-TessellationOptions tolerance(double t) {
+TessellationOptions withTolerance(double t) {
   TessellationOptions options;
   options.tolerance = t;
   return options;
@@ -70,11 +70,11 @@ std::vector<Model> models() {
   grid.resolution = 9;
   return {
       {"bicubic quilt 8x8 at 1e-3", test::randomQuilt(8, 8, 42, 0.2, false, false),
-       tolerance(1e-3)},
+       withTolerance(1e-3)},
       {"rational quilt 5x4, mixed orientation, at 1e-4",
-       test::randomQuilt(5, 4, 7, 0.3, true, true), tolerance(1e-4)},
+       test::randomQuilt(5, 4, 7, 0.3, true, true), withTolerance(1e-4)},
       {"sphere in 8 patches at 1e-3", test::splitSphere(nurbsSphere(glm::dvec3(0, 0, 1), 1.0), 3),
-       tolerance(1e-3)},
+       withTolerance(1e-3)},
       {"quilt 6x6 as a 9x9 grid", test::randomQuilt(6, 6, 5, 0.2, false, true), grid},
   };
 }
@@ -114,9 +114,9 @@ TEST(SurfaceTessellatorThreads, BudgetErrorsNameThePatchAndTheBudgetItHadLeft) {
   const std::vector<spline::NurbsSurface> quilt = test::randomQuilt(3, 3, 11, 0.3, false, false);
   std::vector<std::size_t> counts;
   for (const spline::NurbsSurface& patch : quilt)
-    counts.push_back(tessellate(patch, tolerance(1e-4)).mesh.triangleCount());
+    counts.push_back(tessellate(patch, withTolerance(1e-4)).mesh.triangleCount());
   const std::size_t before = counts[0] + counts[1] + counts[2];
-  TessellationOptions options = tolerance(1e-4);
+  TessellationOptions options = withTolerance(1e-4);
   options.maxTriangles = before + counts[3] / 2;
   const std::string expected =
       "quilt (patch 3): error: tessellating to the tolerance 0.0001 needs more than the limit "
@@ -140,7 +140,7 @@ TEST(SurfaceTessellatorThreads, BudgetErrorsNameThePatchAndTheBudgetItHadLeft) {
   for (int threads : {1, 2, 4}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     try {
-      tessellate(broken, tolerance(1e-3), "quilt");
+      tessellate(broken, withTolerance(1e-3), "quilt");
       ADD_FAILURE() << "no error with " << threads << " threads";
     } catch (const Error& e) {
       if (first.empty()) first = e.what();

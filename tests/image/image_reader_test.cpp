@@ -16,8 +16,8 @@ using testing::TemporaryFolder;
 using testing::testFilm;
 using testing::writeFileContents;
 
-constexpr int kWidth = 64;
-constexpr int kHeight = 48;
+constexpr int kImageWidth = 64;
+constexpr int kImageHeight = 48;
 
 const char* const kNames[] = {"frame.exr", "frame.png", "frame.jpg", "frame.tif"};
 
@@ -25,24 +25,24 @@ TEST(IsCompleteImage, AcceptsCompleteFramesOfTheExpectedSize) {
   TemporaryFolder folder;
   for (const char* name : kNames) {
     const std::string path = folder.file(name);
-    writeImage(path, testFilm(kWidth, kHeight), ImageWriteOptions{}, FrameMetadata{});
-    EXPECT_TRUE(isCompleteImage(path, kWidth, kHeight)) << name;
+    writeImage(path, testFilm(kImageWidth, kImageHeight), ImageWriteOptions{}, FrameMetadata{});
+    EXPECT_TRUE(isCompleteImage(path, kImageWidth, kImageHeight)) << name;
     const int channels = std::string(name) == "frame.jpg" ? 3 : 4;
-    EXPECT_TRUE(isCompleteImage(path, kWidth, kHeight, channels)) << name;
-    EXPECT_FALSE(isCompleteImage(path, kWidth, kHeight, channels == 3 ? 4 : 3)) << name;
-    EXPECT_FALSE(isCompleteImage(path, kWidth + 1, kHeight)) << name;
-    EXPECT_FALSE(isCompleteImage(path, kWidth, kHeight - 1)) << name;
+    EXPECT_TRUE(isCompleteImage(path, kImageWidth, kImageHeight, channels)) << name;
+    EXPECT_FALSE(isCompleteImage(path, kImageWidth, kImageHeight, channels == 3 ? 4 : 3)) << name;
+    EXPECT_FALSE(isCompleteImage(path, kImageWidth + 1, kImageHeight)) << name;
+    EXPECT_FALSE(isCompleteImage(path, kImageWidth, kImageHeight - 1)) << name;
   }
 }
 
 TEST(IsCompleteImage, RejectsMissingAndNonImageFiles) {
   TemporaryFolder folder;
-  EXPECT_FALSE(isCompleteImage(folder.file("missing.exr"), kWidth, kHeight));
-  EXPECT_FALSE(isCompleteImage(folder.path().string(), kWidth, kHeight));  // a folder
+  EXPECT_FALSE(isCompleteImage(folder.file("missing.exr"), kImageWidth, kImageHeight));
+  EXPECT_FALSE(isCompleteImage(folder.path().string(), kImageWidth, kImageHeight));  // a folder
   writeFileContents(folder.file("garbage.png"), std::string(5000, 'x'));
-  EXPECT_FALSE(isCompleteImage(folder.file("garbage.png"), kWidth, kHeight));
+  EXPECT_FALSE(isCompleteImage(folder.file("garbage.png"), kImageWidth, kImageHeight));
   writeFileContents(folder.file("empty.exr"), "");
-  EXPECT_FALSE(isCompleteImage(folder.file("empty.exr"), kWidth, kHeight));
+  EXPECT_FALSE(isCompleteImage(folder.file("empty.exr"), kImageWidth, kImageHeight));
 }
 
 // What an interrupted writer without the temporary-file discipline would leave: the file
@@ -51,13 +51,13 @@ TEST(IsCompleteImage, RejectsTruncatedFiles) {
   TemporaryFolder folder;
   for (const char* name : kNames) {
     const std::string path = folder.file(name);
-    writeImage(path, testFilm(kWidth, kHeight), ImageWriteOptions{}, FrameMetadata{});
+    writeImage(path, testFilm(kImageWidth, kImageHeight), ImageWriteOptions{}, FrameMetadata{});
     const std::string whole = fileContents(path);
     const std::string cutPath = folder.file(std::string("cut_") + name);
     for (size_t keep : {size_t{16}, whole.size() / 4, whole.size() / 2, whole.size() - 64,
                         whole.size() - 2, whole.size() - 1}) {
       writeFileContents(cutPath, whole.substr(0, keep));
-      EXPECT_FALSE(isCompleteImage(cutPath, kWidth, kHeight))
+      EXPECT_FALSE(isCompleteImage(cutPath, kImageWidth, kImageHeight))
           << name << " cut to " << keep << " of " << whole.size() << " bytes";
     }
   }

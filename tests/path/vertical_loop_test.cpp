@@ -24,7 +24,7 @@ using testing::text;
 
 const glm::dvec3 kX(1, 0, 0);
 const glm::dvec3 kY(0, 1, 0);
-const glm::dvec3 kZ(0, 0, 1);
+const glm::dvec3 kUpZ(0, 0, 1);
 
 // No up-vector jump: for every pair of consecutive frames, the twist about the gaze beyond
 // the rotation-minimizing step is at most the levelling rate's share of one frame, and the
@@ -62,8 +62,8 @@ TEST(VerticalLoop, ExamplePathHasNoUpJump) {
   EXPECT_LT(top.up.z, -0.99) << text(top);
   const CameraFrame& last = sampled.frames.back();
   EXPECT_LT(glm::length(last.gaze - kX), 1e-12) << text(last);
-  EXPECT_LT(glm::length(last.up - kZ), 1e-12) << text(last);
-  EXPECT_LT(glm::length(sampled.frames.front().up - kZ), 1e-12);
+  EXPECT_LT(glm::length(last.up - kUpZ), 1e-12) << text(last);
+  EXPECT_LT(glm::length(sampled.frames.front().up - kUpZ), 1e-12);
   EXPECT_FALSE(sampled.summary.nearVerticalFrames.empty());
   EXPECT_TRUE(sampled.summary.velocityFallbackFrames.empty());
 }
@@ -73,7 +73,7 @@ TEST(VerticalLoop, ExamplePathAtOtherFrameRates) {
     const int frames = static_cast<int>(8 * fps) + 1;
     const SampledPath sampled = samplePath(makePath(testing::verticalLoopCurve(), frames, fps));
     expectNoUpJump(sampled, fps, 8.0, "vertical_loop.yaml at " + std::to_string(fps) + " fps");
-    EXPECT_LT(glm::length(sampled.frames.back().up - kZ), 1e-12) << fps;
+    EXPECT_LT(glm::length(sampled.frames.back().up - kUpZ), 1e-12) << fps;
   }
 }
 
@@ -84,12 +84,12 @@ TEST(VerticalLoop, ExamplePathAtOtherFrameRates) {
 void expectPlanarLoop(const glm::dvec3& forward, int frameCount, Timing timing) {
   const double radius = 10.0;
   const glm::dvec3 center(3, -2, 1 + radius);
-  const PathCurve curve = testing::circle(center, radius, -kZ, forward);
+  const PathCurve curve = testing::circle(center, radius, -kUpZ, forward);
   const double fps = 30.0;
   const SampledPath sampled = samplePath(makePath(curve, frameCount, fps, timing));
   const std::string what = "loop along " + text(forward) + " with " + std::to_string(frameCount) +
                            " frames, " + timingName(timing);
-  const glm::dvec3 normal = glm::cross(forward, kZ);  // right = gaze x up at the start
+  const glm::dvec3 normal = glm::cross(forward, kUpZ);  // right = gaze x up at the start
   for (const CameraFrame& f : sampled.frames) {
     const glm::dvec3 inward = glm::normalize(center - f.position);
     EXPECT_LT(glm::length(f.up - inward), 1e-9) << what << ": " << text(f);
@@ -98,7 +98,7 @@ void expectPlanarLoop(const glm::dvec3& forward, int frameCount, Timing timing) 
   if (frameCount > 40) expectNoUpJump(sampled, fps, 6.0, what);
   const CameraFrame& top = highestFrame(sampled);
   EXPECT_LT(top.up.z, -0.99) << what << ": " << text(top);
-  EXPECT_LT(glm::length(sampled.frames.back().up - kZ), 1e-12) << what;
+  EXPECT_LT(glm::length(sampled.frames.back().up - kUpZ), 1e-12) << what;
   EXPECT_LT(glm::length(sampled.frames.back().gaze - forward), 1e-12) << what;
 }
 
@@ -106,13 +106,13 @@ TEST(VerticalLoop, LoopExactlyInAVerticalPlaneThroughExactlyVerticalGaze) {
   // Parameter timing with 4k+1 frames puts frames exactly at t = 1 and t = 3.
   for (int frames : {9, 17, 121, 241}) {
     const SampledPath sampled = samplePath(
-        makePath(testing::circle({0, 0, 10}, 10, -kZ, kX), frames, 30.0, Timing::Parameter));
+        makePath(testing::circle({0, 0, 10}, 10, -kUpZ, kX), frames, 30.0, Timing::Parameter));
     const CameraFrame& up = sampled.frames[(frames - 1) / 4];
     const CameraFrame& down = sampled.frames[3 * (frames - 1) / 4];
     ASSERT_EQ(up.t, 1.0);
     ASSERT_EQ(down.t, 3.0);
-    EXPECT_LT(glm::length(up.gaze - kZ), 1e-15) << text(up);
-    EXPECT_LT(glm::length(down.gaze + kZ), 1e-15) << text(down);
+    EXPECT_LT(glm::length(up.gaze - kUpZ), 1e-15) << text(up);
+    EXPECT_LT(glm::length(down.gaze + kUpZ), 1e-15) << text(down);
     EXPECT_TRUE(up.nearVertical) << text(up);
     expectPlanarLoop(kX, frames, Timing::Parameter);
   }
@@ -128,9 +128,9 @@ TEST(VerticalLoop, PlanarLoopsInAnyAzimuthAndTiming) {
 TEST(VerticalLoop, LoopStartingStraightUp) {
   // Frame 0 looks exactly up: its up is world x made orthogonal to the gaze, then carried.
   const glm::dvec3 center(0, 0, 0);
-  const PathCurve curve = testing::circle(center, 8.0, kX, kZ);
+  const PathCurve curve = testing::circle(center, 8.0, kX, kUpZ);
   const SampledPath sampled = samplePath(makePath(curve, 200, 30.0));
-  EXPECT_LT(glm::length(sampled.frames[0].gaze - kZ), 1e-15);
+  EXPECT_LT(glm::length(sampled.frames[0].gaze - kUpZ), 1e-15);
   EXPECT_LT(glm::length(sampled.frames[0].up - kX), 1e-15);
   EXPECT_TRUE(sampled.frames[0].nearVertical);
   expectNoUpJump(sampled, 30.0, 6.0, "loop starting straight up");
@@ -154,7 +154,7 @@ TEST(VerticalLoop, SideslippingLoopsComeOutLevelWithoutAJump) {
       EXPECT_LT(highestFrame(sampled).up.z, -0.9) << what << ": " << text(highestFrame(sampled));
     }
     const CameraFrame& last = sampled.frames.back();
-    const glm::dvec3 level = glm::normalize(kZ - last.gaze.z * last.gaze);
+    const glm::dvec3 level = glm::normalize(kUpZ - last.gaze.z * last.gaze);
     EXPECT_LT(glm::length(last.up - level), 1e-9) << what << ": " << text(last);
   }
 }
@@ -175,7 +175,7 @@ TEST(VerticalLoop, TurningOverAtTheVerticalRollsBackToLevel) {
   expectNoUpJump(sampled, 30.0, 6.0, "hammerhead");
   const CameraFrame& last = sampled.frames.back();
   EXPECT_LT(glm::length(last.gaze - kY), 1e-9) << text(last);
-  EXPECT_LT(glm::length(last.up - kZ), 1e-9) << text(last);
+  EXPECT_LT(glm::length(last.up - kUpZ), 1e-9) << text(last);
 }
 
 TEST(VerticalLoop, HalfLoopEndsInverted) {
@@ -185,7 +185,7 @@ TEST(VerticalLoop, HalfLoopEndsInverted) {
       {{-30, 0, 0}, {-10, 0, 0}, {0, 0, 0}, {10, 0, 10}, {0, 0, 20}, {-10, 0, 20}, {-30, 0, 20}});
   const SampledPath sampled = samplePath(makePath(curve, 200, 30.0));
   expectNoUpJump(sampled, 30.0, 6.0, "half loop");
-  EXPECT_LT(glm::length(sampled.frames.back().up + kZ), 1e-12) << text(sampled.frames.back());
+  EXPECT_LT(glm::length(sampled.frames.back().up + kUpZ), 1e-12) << text(sampled.frames.back());
 }
 
 TEST(VerticalLoop, ACuspInAVerticalPlaneDoesNotTipTheCameraOver) {
@@ -198,7 +198,7 @@ TEST(VerticalLoop, ACuspInAVerticalPlaneDoesNotTipTheCameraOver) {
   const SampledPath sampled = samplePath(makePath(curve, 41, 24.0, Timing::Parameter));
   EXPECT_EQ(sampled.summary.velocityFallbackFrames, std::vector<int>{20});
   for (const CameraFrame& f : sampled.frames) {
-    const glm::dvec3 level = glm::normalize(kZ - f.gaze.z * f.gaze);
+    const glm::dvec3 level = glm::normalize(kUpZ - f.gaze.z * f.gaze);
     EXPECT_LT(glm::length(f.up - level), 1e-9) << text(f);
   }
 }
@@ -209,7 +209,7 @@ TEST(VerticalLoop, AnExactReversalKeepsUp) {
   const SampledPath sampled = samplePath(makePath(curve, 21, 24.0, Timing::Parameter));
   EXPECT_EQ(sampled.summary.velocityFallbackFrames, std::vector<int>{10});
   EXPECT_LT(glm::length(sampled.frames[10].gaze + kX), 1e-15) << text(sampled.frames[10]);
-  for (const CameraFrame& f : sampled.frames) EXPECT_LT(glm::length(f.up - kZ), 1e-15) << text(f);
+  for (const CameraFrame& f : sampled.frames) EXPECT_LT(glm::length(f.up - kUpZ), 1e-15) << text(f);
 }
 
 }  // namespace

@@ -16,6 +16,9 @@ if(FLYPATH_BUILD_TESTS)
       surface_textures_test.cpp
       triangle_hit_test.cpp
     LIBS flypath_render flypath_image)
+  # Not a unity build (top-level CMakeLists.txt): its files share file-local names (kPi,
+  # kWidth, Moments, coverageOptions, ...).
+  set_target_properties(render_test PROPERTIES UNITY_BUILD OFF)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
   # Embree and TBB directly too: the benchmark times the probe's raw frame kernel beside the

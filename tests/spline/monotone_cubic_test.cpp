@@ -21,9 +21,8 @@ struct PchipCase {
   std::vector<std::array<double, 3>> samples;
 };
 
-std::vector<PchipCase> readReference() {
-  std::ifstream file(std::string(FLYPATH_SOURCE_DIR) +
-                     "/tests/spline/reference/monotone_cubic_reference.txt");
+std::vector<PchipCase> readPchipReference() {
+  std::ifstream file(FLYPATH_SOURCE_DIR "/tests/spline/reference/monotone_cubic_reference.txt");
   std::vector<PchipCase> cases;
   std::string line;
   while (std::getline(file, line)) {
@@ -48,7 +47,7 @@ std::vector<PchipCase> readReference() {
 }
 
 TEST(MonotoneCubic, EqualsScipysPchip) {
-  const std::vector<PchipCase> cases = readReference();
+  const std::vector<PchipCase> cases = readPchipReference();
   ASSERT_EQ(cases.size(), 5u) << "monotone_cubic_reference.txt missing or changed";
   for (const PchipCase& c : cases) {
     const MonotoneCubic f(c.x, c.y);

@@ -20,11 +20,11 @@ using testing::naiveBasis;
 using testing::naiveBasisRightLimit;
 using testing::text;
 
-constexpr double kMinGap = 0.1;
+constexpr double kSurfaceMinGap = 0.1;
 
 // Rational partials grow with the weight ratio (at most 16 here) as well as 1/gap.
 double derivativeScale(const NurbsSurface& surface, int order) {
-  return 16.0 * testing::maxNorm(surface.points) / std::pow(kMinGap, order);
+  return 16.0 * testing::maxNorm(surface.points) / std::pow(kSurfaceMinGap, order);
 }
 
 // The seed's rational patch sum w P N N / sum w N N from the seed's recursion, with
