@@ -227,8 +227,6 @@ TEST_F(RenderCommand, PngFramesAreExposedByTheScenesExposure) {
   EXPECT_LT(exposed, plain * 0.8) << "plain " << plain << ", exposed " << exposed;
 }
 
-}  // namespace
-
 // A float EXR of `width` x `height` RGB texels `value`, with texel (badX, 0) set to `bad`.
 void writeSky(const fs::path& file, int width, int height, float value, float bad = 0.0f,
               int badX = -1) {
@@ -393,3 +391,5 @@ TEST_F(RenderCommand, EnvironmentAndTexturesAreByteIdenticalAcrossThreadsAndShar
   EXPECT_EQ(one, contents(work_ / "two"));
   EXPECT_EQ(one, contents(work_ / "shards"));
 }
+
+}  // namespace
