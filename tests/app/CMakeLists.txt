@@ -19,6 +19,9 @@ if(FLYPATH_BUILD_TESTS)
       spot_texture_test.cpp auto_exposure_test.cpp export_blender_test.cpp render_lens_test.cpp
       asset_commands_test.cpp render_exr_frames_test.cpp
     LIBS ${flypath_app_test_libs} PkgConfig::OpenImageIO)
+  # Not a unity build (top-level CMakeLists.txt): asset_commands_test and auto_exposure_test
+  # share file-local names (Picture, readPicture).
+  set_target_properties(app_image_test PROPERTIES UNITY_BUILD OFF)
   foreach(test app_test app_image_test)
     target_compile_definitions(${test} PRIVATE FLYPATH_BINARY="$<TARGET_FILE:flypath>")
     add_dependencies(${test} flypath)
