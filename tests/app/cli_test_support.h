@@ -43,6 +43,12 @@ inline void writeFile(const fs::path& file, const std::string& text) {
   out << text;
 }
 
+// The OpenImageIO module this build made: flypath finds it there (image/oiio_module.h) when
+// none is beside the program.
+inline fs::path oiioModulePath() {
+  return fs::path(FLYPATH_BINARY).parent_path().parent_path() / "image" / "flypath_oiio.so";
+}
+
 inline std::string shellQuote(const std::string& word) {
   std::string quoted = "'";
   for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -129,6 +135,21 @@ class FlypathCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
+  // A copy of flypath and of its OpenImageIO module (which it finds beside itself) in this
+  // test's own folder, for running flypath as another user (setpriv) wherever the build tree
+  // is: that user may not reach the build tree's folders (a checkout under a private home or
+  // mktemp -d folder), the test's folder is opened to them (0755). Returns the program's path.
+  fs::path flypathForOtherUsers() const {
+    const fs::path bin = root_ / "bin";
+    fs::create_directories(bin);
+    fs::copy_file(FLYPATH_BINARY, bin / "flypath", fs::copy_options::overwrite_existing);
+    fs::copy_file(oiioModulePath(), bin / "flypath_oiio.so", fs::copy_options::overwrite_existing);
+    for (const fs::path& folder : {root_, bin})
+      fs::permissions(folder, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                  fs::perms::others_read | fs::perms::others_exec);
+    return bin / "flypath";
+  }
+
   // Runs flypath with `args`, capturing its output streams and exit status.
   RunResult run(const std::vector<std::string>& args) const { return runAs({}, args); }
 
@@ -136,13 +157,22 @@ class FlypathCli : public ::testing::Test {
   // --regid=65534 --clear-groups) runs flypath; no arguments runs it directly.
   RunResult runAs(const std::vector<std::string>& setprivArgs,
                   const std::vector<std::string>& args) const {
-    std::string command;
+    std::vector<std::string> prefix;
     if (!setprivArgs.empty()) {
-      command = "setpriv";
-      for (const std::string& arg : setprivArgs) command += " " + shellQuote(arg);
-      command += " ";
+      prefix.push_back("setpriv");
+      prefix.insert(prefix.end(), setprivArgs.begin(), setprivArgs.end());
     }
-    command += shellQuote(FLYPATH_BINARY);
+    return runProgram(prefix, FLYPATH_BINARY, args);
+  }
+
+  // Runs `program` with `args` after the words of `prefix` (a launcher and its arguments:
+  // `env NAME=value`, `setpriv ...`; none runs it directly), capturing its output streams and
+  // exit status.
+  RunResult runProgram(const std::vector<std::string>& prefix, const std::string& program,
+                       const std::vector<std::string>& args) const {
+    std::string command;
+    for (const std::string& word : prefix) command += shellQuote(word) + " ";
+    command += shellQuote(program);
     for (const std::string& arg : args) command += " " + shellQuote(arg);
     const fs::path out = root_ / "io" / "stdout";
     const fs::path err = root_ / "io" / "stderr";

@@ -20,19 +20,9 @@ class OiioLoading : public TinyRenderCli {
   // ("NAME=value") added.
   RunResult runWith(const std::vector<std::string>& variables, const std::vector<std::string>& args,
                     const std::string& program = FLYPATH_BINARY) const {
-    std::string command = "env";
-    for (const std::string& variable : variables) command += " " + shellQuote(variable);
-    command += " " + shellQuote(program);
-    for (const std::string& arg : args) command += " " + shellQuote(arg);
-    const fs::path out = root_ / "io" / "stdout";
-    const fs::path err = root_ / "io" / "stderr";
-    command += " >" + shellQuote(out.string()) + " 2>" + shellQuote(err.string());
-    const int raw = std::system(command.c_str());
-    RunResult result;
-    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    result.out = readFile(out);
-    result.err = readFile(err);
-    return result;
+    std::vector<std::string> prefix{"env"};
+    prefix.insert(prefix.end(), variables.begin(), variables.end());
+    return runProgram(prefix, program, args);
   }
 
   // The files the dynamic loader loaded while flypath ran `args` (its "file=NAME" lines).
@@ -77,11 +67,7 @@ class OiioLoading : public TinyRenderCli {
     EXPECT_TRUE(loaded.has("libOpenImageIO.so")) << describe(loaded.run);
   }
 
-  std::string modulePath() const {
-    // The module this build made, where flypath finds it when it is not beside the program.
-    return (fs::path(FLYPATH_BINARY).parent_path().parent_path() / "image" / "flypath_oiio.so")
-        .string();
-  }
+  std::string modulePath() const { return oiioModulePath().string(); }
 };
 
 TEST_F(OiioLoading, VersionAndHelpDoNotLoadOpenImageIo) {

@@ -190,7 +190,7 @@ TEST_F(RenderFaults, DiskFullMidSequenceThenResumeIsByteIdentical) {
 
 // The folder becomes read-only after the first frame: exit 1 naming the refused write; the
 // frames written are complete. Root ignores permissions, so as root the render runs as
-// 'nobody' (setpriv).
+// 'nobody' (setpriv), from a copy of flypath and its module that 'nobody' can reach.
 TEST_F(RenderFaults, FolderMadeUnwritableMidRun) {
   const auto expected = reference(kSlow);
   const fs::path folder = work_ / "readonly";
@@ -199,10 +199,9 @@ TEST_F(RenderFaults, FolderMadeUnwritableMidRun) {
   if (::geteuid() == 0) {
     if (std::system("command -v setpriv >/dev/null") != 0) GTEST_SKIP() << "setpriv is missing";
     ASSERT_EQ(::chown(folder.c_str(), 65534, 65534), 0);
-    ::chmod(root_.c_str(), 0755);
     ::chmod(work_.c_str(), 0755);
-    arguments.insert(arguments.begin(),
-                     {"--reuid=65534", "--regid=65534", "--clear-groups", FLYPATH_BINARY});
+    arguments.insert(arguments.begin(), {"--reuid=65534", "--regid=65534", "--clear-groups",
+                                         flypathForOtherUsers().string()});
   }
   pid_t pid;
   if (::geteuid() == 0) {

@@ -12,6 +12,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "geometry/mesh_distance.h"
 #include "geometry/triangle_mesh.h"
 #include "spline/knots.h"
 #include "spline/nurbs_surface.h"
@@ -239,38 +240,14 @@ inline double measuredDeviation(const spline::NurbsSurface& s, const TriangleMes
   return checkDeviation(s, mesh, stride, none).worst;
 }
 
-// The point of triangle (a, b, c) closest to `p` (Ericson, Real-Time Collision Detection,
-// 5.1.5).
-inline glm::dvec3 closestPointOnTriangle(const glm::dvec3& p, const glm::dvec3& a,
-                                         const glm::dvec3& b, const glm::dvec3& c) {
-  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const glm::dvec3 bp = p - b;
-  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
-  const glm::dvec3 cp = p - c;
-  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
 // The exact largest distance of any point of any triangle of `mesh` from the sphere (centre,
 // radius), for meshes whose vertices lie on the sphere: every point of a
 // triangle inscribed in the sphere lies inside it, deepest at the point closest to the centre.
 inline double sphereDeviation(const TriangleMesh& mesh, const glm::dvec3& center, double radius) {
   double worst = 0.0;
   for (const glm::uvec3& t : mesh.triangles) {
-    const glm::dvec3 x = closestPointOnTriangle(center, mesh.positions[t.x], mesh.positions[t.y],
-                                                mesh.positions[t.z]);
+    const glm::dvec3 x = geometry::closestPointOnTriangle(center, mesh.positions[t.x],
+                                                          mesh.positions[t.y], mesh.positions[t.z]);
     worst = std::max(worst, radius - glm::length(x - center));
   }
   return worst;
