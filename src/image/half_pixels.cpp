@@ -3,6 +3,7 @@
 #include <cstring>
 
 #if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
 #include <immintrin.h>
 #define FLYPATH_HAVE_F16C_PATH 1
 #else
@@ -46,10 +47,29 @@ std::uint16_t floatToHalfBits(float value) {
 }
 
 #if FLYPATH_HAVE_F16C_PATH
+#if defined(__clang__)
+// Clang 14 (the fuzzing and sanitizer builds) knows no "f16c" for __builtin_cpu_supports:
+// CPUID leaf 1 (ECX bit 27 OSXSAVE, 28 AVX, 29 F16C) and XCR0 (the OS saves the SSE and AVX
+// registers, bits 1 and 2), the test the builtin makes.
+bool cpuHasF16cNow() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (__get_cpuid(1, &a, &b, &c, &d) == 0) return false;
+  const unsigned needed = (1u << 27) | (1u << 28) | (1u << 29);
+  if ((c & needed) != needed) return false;
+  unsigned lo = 0, hi = 0;
+  __asm__("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
+  return (lo & 6u) == 6u;
+}
+bool cpuHasF16c() {
+  static const bool has = cpuHasF16cNow();
+  return has;
+}
+#else
 bool cpuHasF16c() {
   static const bool has = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
   return has;
 }
+#endif
 
 // Compiled for AVX and F16C, called only where the CPU has both.
 __attribute__((target("avx,f16c"))) void floatsToHalvesF16c(const float* from, std::uint16_t* to,
