@@ -287,11 +287,7 @@ std::vector<ReferencedFile> gltfReferencedFiles(const std::filesystem::path& fil
   }
   if (!document.is_object()) return files;
   const auto add = [&](const char* kind, const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return;
-    for (const ReferencedFile& seen : files)
-      if (seen.file == path) return;
-    files.push_back(ReferencedFile{kind, path});
+    addReferencedFile(files, kind, path);
   };
   const std::pair<const char*, const char*> lists[] = {{"buffers", "buffer"},
                                                        {"images", "texture"}};

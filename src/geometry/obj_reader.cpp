@@ -390,11 +390,7 @@ std::vector<ReferencedFile> objReferencedFiles(const std::filesystem::path& file
     p = lineEnd + 1;
   }
   const auto add = [&](const char* kind, const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return;
-    for (const ReferencedFile& seen : files)
-      if (seen.file == path) return;
-    files.push_back(ReferencedFile{kind, path});
+    addReferencedFile(files, kind, path);
   };
   std::vector<MtlMaterial> materials;
   for (const std::string& lib : mtllibs) {
