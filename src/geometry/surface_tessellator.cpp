@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <span>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -35,6 +37,9 @@ constexpr int kCellSamples = 6;         // intervals sampled along each directio
 constexpr int kMaxRefinements = 8;      // of one side or one cell before giving up
 constexpr int kProjectionSteps = 8;     // Gauss-Newton steps onto the surface (distanceToSurface)
 constexpr int kProjectionHalvings = 4;  // of a projection step that comes no closer
+// Two normals of one crease vertex farther apart than this get a vertex each (the welding's
+// normal tolerance, so the weld would not merge them either).
+constexpr double kCreaseNormalGap = 1e-9;
 
 std::string text(double x) {
   char buffer[32];
@@ -148,6 +153,15 @@ CanonicalCurve canonicalize(const NurbsCurve& raw) {
 // Breakpoints: the distinct knot values of the domain.
 std::vector<double> breakpoints(const spline::KnotVector& knots, int order) {
   return spline::domainBreakpoints(knots, order);
+}
+
+// For each breakpoint: 1 where it is an interior knot line the patch is only C0 across.
+std::vector<char> creases(const spline::KnotVector& knots, int order,
+                          const std::vector<double>& breaks) {
+  std::vector<char> crease(breaks.size(), 0);
+  for (std::size_t k = 1; k + 1 < breaks.size(); ++k)
+    crease[k] = spline::isCreaseKnot(knots, order, breaks[k]) ? 1 : 0;
+  return crease;
 }
 
 // Segments per knot span for a fixed resolution: `total` shared out by span length, at least
@@ -352,6 +366,8 @@ class PatchTessellator {
                   "must be at least 2");
     uBreaks_ = breakpoints(s_.knotsU, s_.orderU);
     vBreaks_ = breakpoints(s_.knotsV, s_.orderV);
+    uCrease_ = creases(s_.knotsU, s_.orderU, uBreaks_);
+    vCrease_ = creases(s_.knotsV, s_.orderV, vBreaks_);
     const double scale = controlScale(s_);
     noise_ = 1e-13 * scale;
     fixed_ = options_.resolution > 0;
@@ -652,6 +668,7 @@ class PatchTessellator {
       for (std::size_t t = triangleMark; t < triangles_.size(); ++t)
         worst = std::max(worst, deviation(triangles_[t]));
       maxDeviation_ = std::max(maxDeviation_, worst);
+      splitCreaseVertices(i, j, triangleMark);
       return;
     }
 
@@ -691,6 +708,7 @@ class PatchTessellator {
       if (worst <= std::max(options_.tolerance, noise_) || attempt == kMaxRefinements ||
           (!plain && attempt - bestAttempt >= 2)) {
         maxDeviation_ = std::max(maxDeviation_, worst);
+        splitCreaseVertices(i, j, triangleMark);
         return;
       }
       if (!plain)
@@ -703,6 +721,45 @@ class PatchTessellator {
       params_.resize(vertexMark);
       triangles_.resize(triangleMark);
     }
+  }
+
+  // Creases. The vertices a cell shares with the cell before it in u (or v) were made with the
+  // partials of the span before their knot line (findSpan's convention). Where that line is a
+  // crease (isCreaseKnot: the patch is only C0 there) the normal on this cell's side differs:
+  // the cell's triangles take a copy of such a vertex, at the same position and parameters,
+  // with the normal from the span after the line (KnotSide::after), shared by every cell on
+  // that side; where the two normals agree (a crease knot on a smooth surface, such as the
+  // double knots of a rational circle) the vertex stays one.
+  void splitCreaseVertices(int i, int j, std::size_t triangleMark) {
+    const bool creaseU = uCrease_[i] != 0, creaseV = vCrease_[j] != 0;
+    if (!creaseU && !creaseV) return;
+    const double ua = uBreaks_[i], va = vBreaks_[j];
+    for (std::size_t t = triangleMark; t < triangles_.size(); ++t)
+      for (int c = 0; c < 3; ++c) {
+        unsigned& vertex = triangles_[t][c];
+        const bool afterU = creaseU && params_[vertex].x == ua;
+        const bool afterV = creaseV && params_[vertex].y == va;
+        if (afterU || afterV) vertex = creaseCopy(vertex, afterU, afterV);
+      }
+  }
+
+  unsigned creaseCopy(unsigned vertex, bool afterU, bool afterV) {
+    const std::uint64_t key = std::uint64_t(vertex) << 2 | (afterU ? 1u : 0u) | (afterV ? 2u : 0u);
+    const auto [entry, added] = creaseCopies_.try_emplace(key, vertex);
+    if (!added) return entry->second;
+    using spline::KnotSide;
+    const glm::dvec2 p = params_[vertex];
+    const glm::dvec3 normal =
+        spline::evaluateWithNormal(s_, p.x, p.y, afterU ? KnotSide::after : KnotSide::before,
+                                   afterV ? KnotSide::after : KnotSide::before)
+            .normal;
+    if (glm::length(normal - normals_[vertex]) > kCreaseNormalGap) {
+      positions_.push_back(positions_[vertex]);
+      normals_.push_back(normal);
+      params_.push_back(p);
+      entry->second = unsigned(positions_.size() - 1);
+    }
+    return entry->second;
   }
 
   // A cell laid out by `plan`: the inner rows, joined to each other and, by strips, to the
@@ -910,6 +967,8 @@ class PatchTessellator {
   double noise_ = 0.0;
   std::vector<double> uBreaks_, vBreaks_;
   std::vector<int> uCounts_, vCounts_;
+  std::vector<char> uCrease_, vCrease_;  // per breakpoint: an interior crease (isCreaseKnot)
+  std::unordered_map<std::uint64_t, unsigned> creaseCopies_;  // (vertex, sides) -> its copy
   std::vector<unsigned> corners_;
   std::vector<Side> hSides_, vSides_;
   std::vector<glm::dvec3> positions_, normals_;

@@ -36,9 +36,13 @@
 // the (u, v) under the middle of the opposite edge, so texture coordinates and the measured
 // deviation stay sound there.
 //
+// Creases. A knot line inside a patch across which the patch is only C0 (a knot of
+// multiplicity order - 1; every interior knot of order 2) gets split vertices: each side's
+// triangles use vertices of their own, at the same positions, with the normals of their own
+// side's span (spline::KnotSide), so shading is right on both sides of the crease.
+//
 // Limits. Shared boundaries must be the same NURBS curve (weights equal, not merely
-// proportional); a C0 knot line inside one patch gets the normals of the span before it (no
-// split vertices). The patches are finally welded
+// proportional). The patches are finally welded
 // (defaultWeldEpsilon) so shared boundaries have bitwise identical positions, and degenerate
 // triangles (the collapsed ones at poles) are removed.
 

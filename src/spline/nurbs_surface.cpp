@@ -19,17 +19,17 @@ glm::dvec3 xyz(const glm::dvec4& p) {
 }
 
 // The patch point and, for kDerivCount = 1, its partials, from the m x n control points whose
-// basis functions do not vanish at (u, v), which must lie in the domain. Separable: first along
+// basis functions do not vanish on the spans spanU, spanV, which must hold (u, v) (in the
+// domain; at a knot, either span that meets there). Separable: first along
 // v for each row i, then along u. A non-rational patch needs no homogeneous coordinate (its
 // basis products sum to 1), a rational one the quotient rule with one division.
 template <int kOrderU, int kOrderV, int kDerivCount>
-SurfaceDerivatives evaluateFixed(const NurbsSurface& surface, double u, double v) {
+SurfaceDerivatives evaluateFixed(const NurbsSurface& surface, double u, double v, int spanU,
+                                 int spanV) {
   const int m = kOrderU > 0 ? kOrderU : surface.orderU;
   const int n = kOrderV > 0 ? kOrderV : surface.orderV;
   constexpr int kSizeU = kOrderU > 0 ? kOrderU : kMaxOrder;
   constexpr int kSizeV = kOrderV > 0 ? kOrderV : kMaxOrder;
-  const int spanU = findSpan(surface.knotsU, m, u);
-  const int spanV = findSpan(surface.knotsV, n, v);
   double basisU[kSizeU], basisV[kSizeV];
   double derivU[kSizeU], derivV[kSizeV];
   if constexpr (kDerivCount == 0) {
@@ -94,16 +94,32 @@ SurfaceDerivatives evaluateFixed(const NurbsSurface& surface, double u, double v
   return d;
 }
 
+// The span of `t` on `side` of a knot (see KnotSide): findSpan's, or, where t is the knot that
+// ends it inside the domain, the non-empty span that begins at t.
+int spanOnSide(std::span<const double> knots, int order, double t, KnotSide side) {
+  int k = findSpan(knots, order, t);
+  if (side == KnotSide::before) return k;
+  const int L = static_cast<int>(knots.size()) - order - 1;
+  if (k >= L || t != knots[k + 1]) return k;
+  int next = k + 1;
+  while (next < L && knots[next + 1] <= t) ++next;
+  return t < knots[next + 1] ? next : k;
+}
+
 // evaluateFixed for (u, v) already clamped to the domain.
 template <int kDerivCount>
-SurfaceDerivatives evaluateInDomain(const NurbsSurface& surface, double u, double v) {
+SurfaceDerivatives evaluateInDomain(const NurbsSurface& surface, double u, double v,
+                                    KnotSide sideU = KnotSide::before,
+                                    KnotSide sideV = KnotSide::before) {
+  const int spanU = spanOnSide(surface.knotsU, surface.orderU, u, sideU);
+  const int spanV = spanOnSide(surface.knotsV, surface.orderV, v, sideV);
   if (surface.orderU == 4 && surface.orderV == 4)
-    return evaluateFixed<4, 4, kDerivCount>(surface, u, v);
+    return evaluateFixed<4, 4, kDerivCount>(surface, u, v, spanU, spanV);
   if (surface.orderU == 3 && surface.orderV == 3)
-    return evaluateFixed<3, 3, kDerivCount>(surface, u, v);
+    return evaluateFixed<3, 3, kDerivCount>(surface, u, v, spanU, spanV);
   if (surface.orderU == 2 && surface.orderV == 2)
-    return evaluateFixed<2, 2, kDerivCount>(surface, u, v);
-  return evaluateFixed<0, 0, kDerivCount>(surface, u, v);
+    return evaluateFixed<2, 2, kDerivCount>(surface, u, v, spanU, spanV);
+  return evaluateFixed<0, 0, kDerivCount>(surface, u, v, spanU, spanV);
 }
 
 // |a x b| is negligible against |a| |b|, or both partials are negligible against the patch.
@@ -162,11 +178,20 @@ SurfaceDerivatives evaluateDerivatives(const NurbsSurface& surface, double u, do
 }
 
 SurfaceSample evaluateWithNormal(const NurbsSurface& surface, double u, double v) {
+  return evaluateWithNormal(surface, u, v, KnotSide::before, KnotSide::before);
+}
+
+bool isCreaseKnot(std::span<const double> knots, int order, double t) {
+  return std::count(knots.begin(), knots.end(), t) >= order - 1;
+}
+
+SurfaceSample evaluateWithNormal(const NurbsSurface& surface, double u, double v,
+                                 KnotSide knotSideU, KnotSide knotSideV) {
   const ParamRange domainU = surface.domainU();
   const ParamRange domainV = surface.domainV();
   u = std::clamp(u, domainU.begin, domainU.end);
   v = std::clamp(v, domainV.begin, domainV.end);
-  const SurfaceDerivatives d = evaluateInDomain<1>(surface, u, v);
+  const SurfaceDerivatives d = evaluateInDomain<1>(surface, u, v, knotSideU, knotSideV);
   SurfaceSample sample{d.position, d.du, d.dv, glm::dvec3(0.0, 0.0, 1.0), false};
   const glm::dvec3 cross = glm::cross(d.du, d.dv);
   // One square root each for the test and the normal: sqrt is monotonic, so the larger

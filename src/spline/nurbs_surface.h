@@ -5,6 +5,7 @@
 // over a control grid of (M+1) x (L+1) points, i along u, k along v.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -66,5 +67,21 @@ SurfaceDerivatives evaluateDerivatives(const NurbsSurface& surface, double u, do
 // side of the edge the patch lies on (and likewise with u and v swapped). Where that fails
 // too, the normal of a point a little inside the patch. normalFallback marks either case.
 SurfaceSample evaluateWithNormal(const NurbsSurface& surface, double u, double v);
+
+// Which of the two knot spans that meet at a knot an evaluation takes: `before`, the span that
+// ends there (the seed's convention N_{k,1} = 1 for t_k < t <= t_{k+1}, what the functions above
+// do), or `after`, the span that begins there (the limit from the right). Away from knots,
+// and at the domain's ends, both are the one span that holds the parameter. They give
+// different partials only where the patch is C0 across the knot (multiplicity order - 1,
+// every interior knot of order 2): the two sides of a crease.
+enum class KnotSide { before, after };
+
+// evaluateWithNormal with the span in each direction chosen by `sideU` and `sideV`.
+SurfaceSample evaluateWithNormal(const NurbsSurface& surface, double u, double v, KnotSide sideU,
+                                 KnotSide sideV);
+
+// True when the patch is only C0 across the interior knot value `t` of `knots` (order
+// `order`): t occurs there at least order - 1 times. For order 2 every interior knot.
+bool isCreaseKnot(std::span<const double> knots, int order, double t);
 
 }  // namespace flypath::spline

@@ -143,6 +143,83 @@ TEST(SurfaceTessellator, FlatRegionsGetFewTrianglesCurvedRegionsMany) {
   EXPECT_LT(plane.maxDeviation, 1e-12);
 }
 
+// A patch that is only C0 across its knot line u = 1 (order `order` in u, the knot repeated
+// order - 1 times): two sheets meeting at a right angle along x = 1, flat (order 2) or bent
+// along v (order 3).
+spline::NurbsSurface creasedPatch(int order) {
+  spline::NurbsSurface patch;
+  patch.orderU = order;
+  patch.orderV = 3;
+  patch.knotsV = {0, 0, 0, 1, 1, 1};
+  patch.countV = 3;
+  if (order == 2) {
+    patch.knotsU = {0, 0, 1, 2, 2};
+    patch.countU = 3;
+    for (double x : {0.0, 1.0, 2.0})
+      for (double y : {0.0, 0.5, 1.0}) patch.points.push_back({x, y, x <= 1.0 ? x : 2.0 - x});
+  } else {
+    patch.knotsU = {0, 0, 0, 1, 1, 2, 2, 2};
+    patch.countU = 5;
+    for (double x : {0.0, 0.5, 1.0, 1.5, 2.0})
+      for (double y : {0.0, 0.5, 1.0})
+        patch.points.push_back({x, y, (x <= 1.0 ? x : 2.0 - x) + 0.3 * (y == 0.5)});
+  }
+  return patch;
+}
+
+// Issue 15: a C0 knot line inside a patch gets split vertices, each side's triangles with
+// the normals of their own side (a crease of 90 degrees; on the flat roof the normals are
+// exactly the planes'), at bitwise the same positions, so the surface stays closed across it.
+TEST(SurfaceTessellator, CreaseVerticesGetTheNormalOfEachSide) {
+  for (int order : {2, 3})
+    for (const TessellationOptions& options : {tolerance(1e-3), resolution(6)}) {
+      const spline::NurbsSurface patch = creasedPatch(order);
+      const Tessellation t = tessellate(patch, options, "roof");
+      ASSERT_FALSE(meshProblem(t.mesh)) << *meshProblem(t.mesh);
+      std::size_t onRidge = 0;
+      std::map<double, int> ridgeCopies;  // y of a ridge position -> its vertices
+      for (std::size_t i = 0; i < t.mesh.positions.size(); ++i)
+        if (t.mesh.positions[i].x == 1.0) {
+          ++onRidge;
+          ++ridgeCopies[t.mesh.positions[i].y];
+        }
+      ASSERT_GE(ridgeCopies.size(), 2u);
+      for (const auto& [y, copies] : ridgeCopies)
+        EXPECT_EQ(copies, 2) << "order " << order << " y " << y;
+      for (const glm::uvec3& tri : t.mesh.triangles) {
+        const glm::dvec3 a = t.mesh.positions[tri.x], b = t.mesh.positions[tri.y],
+                         c = t.mesh.positions[tri.z];
+        const glm::dvec3 face = glm::normalize(glm::cross(b - a, c - a));
+        const double side = (a.x + b.x + c.x) / 3.0 < 1.0 ? -1.0 : 1.0;
+        EXPECT_GT(face.x * side, 0.0);
+        for (unsigned vertex : {tri.x, tri.y, tri.z}) {
+          const glm::dvec3 n = t.mesh.normals[vertex];
+          EXPECT_GT(n.x * side, 0.3) << "order " << order << " vertex " << vertex;
+          if (order == 2) {
+            EXPECT_NEAR(glm::dot(n, face), 1.0, 1e-12) << "vertex " << vertex;
+          }
+        }
+      }
+      // Closed across the crease: the only boundary edges are on the rim.
+      for (const MeshEdge& edge : edgeTopology(t.mesh).boundaryEdges) {
+        const glm::dvec3 a = t.mesh.positions[edge.a], b = t.mesh.positions[edge.b];
+        EXPECT_FALSE(a.x == 1.0 && b.x == 1.0) << "a boundary edge along the crease";
+      }
+      EXPECT_LE(t.maxDeviation, options.tolerance > 0 ? options.tolerance : 1.0);
+    }
+}
+
+// A smooth surface whose knots are crease knots (the rational sphere's double knots: C0 in
+// its parameters, smooth in shape) gets no split vertices: vertices at one position have one
+// normal.
+TEST(SurfaceTessellator, SmoothSurfacesWithDoubleKnotsAreNotSplit) {
+  const spline::NurbsSurface sphere = nurbsSphere(glm::dvec3(0.0), 1.0);
+  const Tessellation t = tessellate(sphere, tolerance(1e-3), "sphere");
+  const std::vector<unsigned> classes = positionClasses(t.mesh);
+  for (std::size_t i = 0; i < classes.size(); ++i)
+    EXPECT_LE(glm::length(t.mesh.normals[i] - t.mesh.normals[classes[i]]), 1e-9) << i;
+}
+
 // Patches that share boundary curves, in all orientations, come out watertight where they
 // join: the only boundary edges are on the outer rim of the quilt.
 TEST(SurfaceTessellator, MultiPatchModelHasNoBoundaryEdgesWhereItsPatchesJoin) {

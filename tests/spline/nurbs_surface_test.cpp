@@ -347,6 +347,81 @@ TEST(NurbsSurface, BilinearPatchClosedForm) {
     }
 }
 
+// A roof: two planes of order 2 x 2 meeting along the ridge u = 1 (x = 1, z = 1), which the
+// patch is only C0 across.
+NurbsSurface roof() {
+  NurbsSurface patch;
+  patch.orderU = patch.orderV = 2;
+  patch.knotsU = {0, 0, 1, 2, 2};
+  patch.knotsV = {0, 0, 1, 1};
+  patch.countU = 3;
+  patch.countV = 2;
+  patch.points = {{0, 0, 0}, {0, 1, 0}, {1, 0, 1}, {1, 1, 1}, {2, 0, 0}, {2, 1, 0}};
+  return patch;
+}
+
+// KnotSide::after at a crease is the other plane's normal, in closed form; before it is
+// findSpan's (the seed's convention, the span ending at the knot); away from the knot, at the
+// domain's ends and along the smooth direction both sides are the one span.
+TEST(NurbsSurfaceKnotSide, AfterTakesTheSpanThatBeginsAtTheKnot) {
+  const NurbsSurface patch = roof();
+  const glm::dvec3 left = glm::normalize(glm::dvec3(-1, 0, 1));
+  const glm::dvec3 right = glm::normalize(glm::dvec3(1, 0, 1));
+  for (double v : {0.0, 0.3, 1.0}) {
+    EXPECT_LE(glm::length(evaluateWithNormal(patch, 1.0, v).normal - left), 1e-15) << v;
+    const SurfaceSample after =
+        evaluateWithNormal(patch, 1.0, v, KnotSide::after, KnotSide::before);
+    EXPECT_LE(glm::length(after.normal - right), 1e-15) << v;
+    EXPECT_LE(glm::length(after.du - glm::dvec3(1, 0, -1)), 1e-15) << v;
+    EXPECT_LE(glm::length(after.position - glm::dvec3(1, v, 1)), 1e-15) << v;
+    for (double u : {0.0, 0.5, 1.5, 2.0})
+      for (KnotSide side : {KnotSide::before, KnotSide::after}) {
+        const SurfaceSample a = evaluateWithNormal(patch, u, v, side, side);
+        EXPECT_EQ(a.normal, evaluateWithNormal(patch, u, v).normal) << u << " " << v;
+        EXPECT_EQ(a.position, evaluateWithNormal(patch, u, v).position) << u << " " << v;
+      }
+  }
+}
+
+// On a curved patch with a crease (order 3, a double knot), the partials on each side of the
+// knot are the one-sided limits: finite differences from the left and from the right.
+TEST(NurbsSurfaceKnotSide, PartialsAreTheOneSidedLimits) {
+  NurbsSurface patch;
+  patch.orderU = 3;
+  patch.orderV = 3;
+  patch.knotsU = {0, 0, 0, 0.4, 0.4, 1, 1, 1};
+  patch.knotsV = {0, 0, 0, 1, 1, 1};
+  patch.countU = 5;
+  patch.countV = 3;
+  std::mt19937 rng(testing::kSeed + 9);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  for (int i = 0; i < patch.countU * patch.countV; ++i)
+    patch.points.push_back(glm::dvec3(i / 3, i % 3, 0.0) +
+                           0.4 * glm::dvec3(coordinate(rng), coordinate(rng), coordinate(rng)));
+  const double h = 1e-7;
+  for (double v : {0.0, 0.25, 0.8}) {
+    const glm::dvec3 p = evaluate(patch, 0.4, v);
+    const glm::dvec3 fromLeft = (p - evaluate(patch, 0.4 - h, v)) / h;
+    const glm::dvec3 fromRight = (evaluate(patch, 0.4 + h, v) - p) / h;
+    const SurfaceSample before = evaluateWithNormal(patch, 0.4, v);
+    const SurfaceSample after = evaluateWithNormal(patch, 0.4, v, KnotSide::after, KnotSide::after);
+    EXPECT_LE(glm::length(before.du - fromLeft), 1e-5 * glm::length(fromLeft)) << v;
+    EXPECT_LE(glm::length(after.du - fromRight), 1e-5 * glm::length(fromRight)) << v;
+    EXPECT_GT(glm::length(fromLeft - fromRight), 0.1 * glm::length(fromRight)) << v;
+    EXPECT_LE(glm::length(after.position - p), 1e-15 * testing::maxNorm(patch.points)) << v;
+  }
+  EXPECT_TRUE(isCreaseKnot(patch.knotsU, 3, 0.4));
+}
+
+TEST(NurbsSurfaceKnotSide, CreaseKnotsHaveMultiplicityOrderMinusOne) {
+  const KnotVector cubic = {0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 4, 4, 4, 4};
+  EXPECT_FALSE(isCreaseKnot(cubic, 4, 1.0));
+  EXPECT_FALSE(isCreaseKnot(cubic, 4, 2.0));
+  EXPECT_TRUE(isCreaseKnot(cubic, 4, 3.0));
+  const KnotVector linear = {0, 0, 1, 2, 2};
+  EXPECT_TRUE(isCreaseKnot(linear, 2, 1.0));
+}
+
 // The three evaluators agree; the normal is the unit normalize(du x dv) where that exists.
 TEST(NurbsSurface, EvaluatorsAgreeAndNormalIsUnitCrossProduct) {
   std::mt19937 rng(testing::kSeed + 4);
