@@ -22,6 +22,7 @@
 #include "app/render_plan.h"
 #include "app/render_video.h"
 #include "app/signals.h"
+#include "geometry/worker_threads.h"
 #include "image/async_image_writer.h"
 #include "image/image_format.h"
 #include "image/image_reader.h"
@@ -32,6 +33,7 @@
 #include "path/frame_sampler.h"
 #include "path/path_cameras.h"
 #include "render/renderer.h"
+#include "scene/scene_builder.h"
 #include "sequence/frame_list.h"
 #include "sequence/frame_pattern.h"
 #include "sequence/shard.h"
@@ -197,6 +199,19 @@ sequence::Shard chooseShard(const RenderCommandOptions& options) {
     return sequence::parseShard(options.shard);
   }
   return sequence::shardFromEnvironment(sequence::processEnvironment(), options.shardCount);
+}
+
+// The first steps of start-up once every check has passed: the worker threads for the
+// scene's parallel parts (reading mesh files, tessellating, checking; the BVH's build uses the
+// same pool) are started first, because glibc starts no thread while a dlopen runs; then
+// OpenImageIO (image/oiio_module.h) loads on a background thread while the scene is read,
+// tessellated and put in its BVH, instead of before the first frame's file (about 0.3 s of
+// CPU). Only frames need it: a video alone needs it only for the scene's textures, which load
+// it themselves.
+void startRender(geometry::WorkerThreads& workers, bool writeFrames,
+                 std::optional<image::OiioModulePreload>& oiioPreload) {
+  workers.start();
+  if (writeFrames) oiioPreload.emplace();
 }
 
 void runRender(RenderCommandOptions options) {
@@ -375,12 +390,10 @@ void runRender(RenderCommandOptions options) {
     }
   }
 
-  // Every refusal is behind us and frames will be written: OpenImageIO (image/oiio_module.h)
-  // loads on a background thread while the scene is read, tessellated and put in its BVH,
-  // instead of before the first frame's file (about 0.3 s of CPU; a video alone needs it
-  // only for the scene's textures, which load it themselves).
+  // Every refusal is behind us: start-up (startRender, below) and the output folders.
+  geometry::WorkerThreads workers(options.threads);
   std::optional<image::OiioModulePreload> oiioPreload;
-  if (writeFrames) oiioPreload.emplace();
+  startRender(workers, writeFrames, oiioPreload);
   prepareOutputFolders(
       videoAndFrameFiles(video ? options.output : std::string(),
                          writeFrames ? frameFileNames(pattern, todo) : std::vector<std::string>{}),
@@ -392,11 +405,10 @@ void runRender(RenderCommandOptions options) {
     removeStaleTemporaryFiles(todoFiles);
   }
   if (!options.quiet) std::fprintf(stderr, "building the scene %s\n", options.sceneFile.c_str());
-  scene::Scene scene = scene::buildScene(description);
+  scene::Scene scene = scene::buildScene(description, {}, &workers);
   const double loadSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-  render::Renderer renderer(scene, renderOptions);
-  // Embree's buffers hold the triangles now: the scene's copy would only double the memory.
-  scene::releaseMeshes(scene);
+  // Embree's buffers take the triangles, and the scene's copy is freed as they do.
+  render::Renderer renderer(scene, renderOptions, render::ReleaseMeshes{});
   const double readySeconds = std::chrono::duration<double>(Clock::now() - start).count();
   // Written once the scene built: a scene that fails to build leaves the folder untouched, and
   // so does a flypath whose OpenImageIO module is missing (waiting for the preload here).
@@ -407,12 +419,21 @@ void runRender(RenderCommandOptions options) {
   const render::ResolvedSettings& settings = renderer.settings();
   if (!options.quiet) {
     const render::RenderStats stats = renderer.stats();
+    // The patches' tessellation says on how many threads it ran (at most --threads).
+    int tessellationThreads = 0;
+    for (const scene::SceneObject& object : scene.objects)
+      tessellationThreads = std::max(tessellationThreads, object.tessellationThreads);
+    const std::string tessellated =
+        tessellationThreads > 0
+            ? fmt::format(", patches tessellated on {} thread{}", tessellationThreads,
+                          tessellationThreads == 1 ? "" : "s")
+            : std::string();
     std::fprintf(stderr,
-                 "scene: %zu triangles, %zu spheres, built in %.2f s; start-up %.3f s (loading "
+                 "scene: %zu triangles, %zu spheres, built in %.2f s%s; start-up %.3f s (loading "
                  "%.3f s, BVH %.3f s); rendering %zu frames (%d skipped) at %dx%d, %d spp, %d "
                  "bounces, %d threads\n",
-                 stats.triangles, stats.spheres, stats.sceneBuildSeconds, readySeconds,
-                 loadSeconds, stats.sceneBuildSeconds, todo.size(), skipped,
+                 stats.triangles, stats.spheres, stats.sceneBuildSeconds, tessellated.c_str(),
+                 readySeconds, loadSeconds, stats.sceneBuildSeconds, todo.size(), skipped,
                  settings.width, settings.height, settings.samplesPerPixel, settings.maxBounces,
                  settings.threads);
   }

@@ -1,6 +1,7 @@
 # Triangles: tessellation of NURBS surfaces, primitive shapes, mesh files in and out. No YAML,
 # no Embree. The only module that knows Assimp and meshoptimizer (decimation for previews).
-# TBB (private, as in render/) runs the patches of a tessellation in parallel.
+# TBB (private, as in render/) runs the patches of a tessellation, the mesh readers' chunks and
+# the mesh checks in parallel (geometry/worker_threads.h).
 find_package(assimp REQUIRED)
 find_package(meshoptimizer REQUIRED)
 find_package(TBB REQUIRED)
@@ -19,7 +20,8 @@ add_library(flypath_geometry
   ply_reader.cpp
   primitives.cpp
   surface_tessellator.cpp
-  triangle_mesh.cpp)
+  triangle_mesh.cpp
+  worker_threads.cpp)
 target_include_directories(flypath_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_geometry
   PUBLIC flypath_spline flypath_core flypath_glm

@@ -5,7 +5,11 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <thread>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
 #include "core/error.h"
 
@@ -59,27 +63,24 @@ std::vector<std::pair<std::size_t, std::size_t>> lineChunks(std::string_view tex
 }
 
 std::size_t chunkCountFor(std::size_t bytes) {
-  const std::size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
   return std::clamp<std::size_t>(bytes / (256 * 1024), 1, 4 * threads);
 }
 
 void parallelFor(std::size_t count, const std::function<void(std::size_t)>& body) {
   std::vector<std::exception_ptr> errors(count);
-  const std::size_t threads =
-      std::min<std::size_t>(count, std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> workers;
-  workers.reserve(threads);
-  // Each worker takes the pieces i = w, w + threads, ...: a fixed assignment, so what each
-  // piece produces never depends on timing.
-  for (std::size_t w = 0; w < threads; ++w)
-    workers.emplace_back([&, w] {
-      for (std::size_t i = w; i < count; i += threads) try {
-          body(i);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-    });
-  for (std::thread& worker : workers) worker.join();
+  // TBB's threads of the calling arena (geometry/worker_threads.h): --threads bounds them, and
+  // they are started once, not per file. Each piece's result depends on the piece alone.
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, count, 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) try {
+            body(i);
+          } catch (...) {
+            errors[i] = std::current_exception();
+          }
+      },
+      tbb::simple_partitioner());
   for (const std::exception_ptr& error : errors)
     if (error) std::rethrow_exception(error);
 }

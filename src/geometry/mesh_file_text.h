@@ -26,11 +26,12 @@ std::string readWholeFile(const std::filesystem::path& file, const SourceLoc& lo
 std::vector<std::pair<std::size_t, std::size_t>> lineChunks(std::string_view text,
                                                             std::size_t count);
 
-// How many pieces to parse in parallel: one per hardware thread, none below 256 KB.
+// How many pieces to parse in parallel: four per thread of the calling arena, none below
+// 256 KB.
 std::size_t chunkCountFor(std::size_t bytes);
 
-// Runs body(i) for i in [0, count) on up to `count` threads and waits; the first exception
-// (by index) is rethrown.
+// Runs body(i) for i in [0, count) on the threads of the calling TBB arena and waits; the
+// first exception (by index) is rethrown.
 void parallelFor(std::size_t count, const std::function<void(std::size_t)>& body);
 
 // A number as the C locale writes it: an optional sign (+ or -), digits with an optional

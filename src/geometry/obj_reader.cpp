@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -370,25 +370,58 @@ void readMtl(const std::filesystem::path& file, std::vector<MtlMaterial>& materi
   }
 }
 
+// The names of the file's mtllib statements, as the reader finds them: at the start of a
+// line, after blanks. Read in blocks of whole lines (a mesh file of many megabytes is never
+// held whole for this), each searched for the word with memmem, not line by line.
+std::vector<std::string> mtllibStatements(std::FILE* in) {
+  std::vector<std::string> mtllibs;
+  constexpr std::string_view kWord = "mtllib";
+  std::vector<char> block(1 << 20);
+  std::size_t carried = 0;  // the unfinished last line of the block before
+  for (;;) {
+    if (carried == block.size()) block.resize(2 * block.size());  // a line of a megabyte
+    const std::size_t got = std::fread(block.data() + carried, 1, block.size() - carried, in);
+    const std::size_t size = carried + got;
+    const bool last = got == 0;
+    const char* const begin = block.data();
+    const void* lastNewline = nullptr;
+    for (std::size_t k = size; k > 0 && !last; --k)
+      if (begin[k - 1] == '\n') {
+        lastNewline = begin + k - 1;
+        break;
+      }
+    // Whole lines only, unless the file ends here.
+    const char* const end = last          ? begin + size
+                            : lastNewline ? static_cast<const char*>(lastNewline) + 1
+                                          : begin;
+    for (const char* p = begin; p < end;) {
+      const void* hit = memmem(p, std::size_t(end - p), kWord.data(), kWord.size());
+      if (hit == nullptr) break;
+      const char* word = static_cast<const char*>(hit);
+      const char* lineStart = word;
+      while (lineStart > begin && isBlank(lineStart[-1])) --lineStart;
+      const char* lineEnd =
+          static_cast<const char*>(std::memchr(word, '\n', std::size_t(end - word)));
+      if (lineEnd == nullptr) lineEnd = end;
+      if ((lineStart == begin || lineStart[-1] == '\n') && startsWord(word, lineEnd, kWord))
+        appendMtllibNames(restOfLine(word + kWord.size(), lineEnd), mtllibs);
+      p = word + kWord.size();
+    }
+    if (last) break;
+    carried = std::size_t(begin + size - end);
+    std::memmove(block.data(), end, carried);
+  }
+  return mtllibs;
+}
+
 }  // namespace
 
 std::vector<ReferencedFile> objReferencedFiles(const std::filesystem::path& file) {
   std::vector<ReferencedFile> files;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return files;
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // The mtllib statements, as the reader finds them: at the start of a line, after blanks.
-  std::vector<std::string> mtllibs;
-  const char* p = bytes.data();
-  const char* const end = p + bytes.size();
-  while (p < end) {
-    const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
-    if (lineEnd == nullptr) lineEnd = end;
-    const char* q = p;
-    while (q < lineEnd && isBlank(*q)) ++q;
-    if (startsWord(q, lineEnd, "mtllib")) appendMtllibNames(restOfLine(q + 6, lineEnd), mtllibs);
-    p = lineEnd + 1;
-  }
+  std::FILE* in = std::fopen(file.c_str(), "rb");
+  if (in == nullptr) return files;
+  const std::vector<std::string> mtllibs = mtllibStatements(in);
+  std::fclose(in);
   const auto add = [&](const char* kind, const std::filesystem::path& path) {
     addReferencedFile(files, kind, path);
   };
@@ -406,7 +439,7 @@ std::vector<ReferencedFile> objReferencedFiles(const std::filesystem::path& file
 
 ImportedModel readObjFile(const std::filesystem::path& file, const SourceLoc& loc, bool byMaterial,
                           bool yUpToZUp) {
-  const std::string bytes = mesh_text::readWholeFile(file, loc);
+  std::string bytes = mesh_text::readWholeFile(file, loc);
   const std::string_view text(bytes);
   const auto chunks = mesh_text::lineChunks(text, mesh_text::chunkCountFor(text.size()));
   const std::size_t n = chunks.size();
@@ -441,6 +474,9 @@ ImportedModel readObjFile(const std::filesystem::path& file, const SourceLoc& lo
     if (faces[i].error)
       mesh_text::throwAt(loc, file, before[i].lines + faces[i].error->line + 1,
                          faces[i].error->column, faces[i].error->message);
+  // Everything is parsed: the file's bytes are no longer needed (a big mesh holds them
+  // twice over otherwise while its parts are made).
+  std::string().swap(bytes);
 
   // Materials: global indices by first use; a chunk's leading faces take the material in
   // force at its start.
@@ -514,6 +550,7 @@ ImportedModel readObjFile(const std::filesystem::path& file, const SourceLoc& lo
   }
 
   const bool onePart = partMaterials.size() <= 1;
+  std::vector<std::uint32_t> positionOf, positionPart;  // several parts without vt, vn
   for (const int material : partMaterials) {
     MeshPart part;
     part.material = material;
@@ -532,6 +569,29 @@ ImportedModel readObjFile(const std::filesystem::path& file, const SourceLoc& lo
         std::vector<Corner>().swap(faces[i].corners);
       }
       mesh.positions = std::move(positions);
+    } else if (!hasVt && !hasVn) {
+      // Corners are positions, several parts: a part's vertices are the positions its
+      // triangles use, in the order of first use (a table indexed by position, not a hash).
+      if (positionOf.empty()) positionOf.assign(total.v, kNone);
+      if (positionPart.empty()) positionPart.assign(total.v, kNone);
+      const std::uint32_t stamp = std::uint32_t(model.parts.size());
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::vector<Corner>& c = faces[i].corners;
+        for (std::size_t t = 0; t < c.size() / 3; ++t) {
+          if (partOf(i, t) != material) continue;
+          glm::uvec3 triangle;
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = c[3 * t + std::size_t(k)].v;
+            if (positionPart[v] != stamp) {
+              positionPart[v] = stamp;
+              positionOf[v] = std::uint32_t(mesh.positions.size());
+              mesh.positions.push_back(positions[v]);
+            }
+            triangle[k] = positionOf[v];
+          }
+          mesh.triangles.push_back(triangle);
+        }
+      }
     } else {
       // A vertex per distinct (v, vt, vn) corner, in the order of first use.
       std::unordered_map<Corner, std::uint32_t, CornerHash> vertexOf;
@@ -563,6 +623,11 @@ ImportedModel readObjFile(const std::filesystem::path& file, const SourceLoc& lo
     }
     model.parts.push_back(std::move(part));
   }
+  // The parts hold the mesh now: what was parsed goes before the normals are computed.
+  std::vector<ChunkFaces>().swap(faces);
+  std::vector<glm::dvec3>().swap(positions);
+  std::vector<glm::dvec2>().swap(uvs);
+  std::vector<glm::dvec3>().swap(normals);
   mesh_text::finishModel(model, file, loc, trianglesRead);
   return model;
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <span>
+#include <thread>
 #include <tuple>
 #include <unordered_map>
 #include <utility>
@@ -1078,10 +1079,12 @@ Tessellation tessellate(std::span<const spline::NurbsSurface> patches,
   // depends on that patch alone, so the result is the serial loop's, bit for bit, whatever
   // the threads.
   std::vector<PatchResult> parts(patches.size());
+  std::vector<std::thread::id> ranOn(patches.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, patches.size(), 1),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t k = range.begin(); k != range.end(); ++k) {
                         PatchResult& part = parts[k];
+                        ranOn[k] = std::this_thread::get_id();
                         try {
                           PatchTessellator tessellator(patches[k], options, options.maxTriangles,
                                                        patchName(name, patches.size(), k));
@@ -1097,6 +1100,8 @@ Tessellation tessellate(std::span<const spline::NurbsSurface> patches,
   // alone, for the serial loop's error (PatchTessellator::demand()).
   Tessellation result;
   result.mesh.name = name;
+  std::sort(ranOn.begin(), ranOn.end());
+  result.threads = int(std::unique(ranOn.begin(), ranOn.end()) - ranOn.begin());
   std::vector<unsigned> boundary;
   for (std::size_t k = 0; k < patches.size(); ++k) {
     PatchResult& part = parts[k];

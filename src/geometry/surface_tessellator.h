@@ -74,6 +74,9 @@ std::optional<std::string> optionsProblem(const TessellationOptions& options);
 struct Tessellation {
   TriangleMesh mesh;          // texture coordinates (u, v) normalized to [0, 1] per patch
   double maxDeviation = 0.0;  // the largest measured deviation of any triangle (see above)
+  // How many threads tessellated the patches (at most the calling arena's: a command's
+  // --threads through geometry/worker_threads.h); nothing else depends on it.
+  int threads = 0;
 };
 
 // Tessellates one patch, or a model of several patches welded into one mesh. Throws

@@ -9,11 +9,16 @@
 #include <glm/matrix.hpp>
 
 #include "core/error.h"
+#include "geometry/worker_threads.h"
 #include "spline/finite.h"
 
 namespace flypath::geometry {
 
 namespace {
+
+// Items per parallel range: big meshes (a million triangles) are checked and repaired on
+// every thread; small ones stay on the caller's.
+constexpr std::size_t kGrain = 1 << 14;
 
 std::string vectorText(const glm::dvec3& p) {
   char buffer[96];
@@ -30,7 +35,15 @@ std::optional<std::string> structureProblem(const TriangleMesh& mesh) {
   if (!mesh.uvs.empty() && mesh.uvs.size() != n)
     return "the mesh has " + std::to_string(mesh.uvs.size()) + " texture coordinates for " +
            std::to_string(n) + " vertices; one per vertex or none";
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+  const std::size_t t =
+      parallelFindFirst(mesh.triangles.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+          const glm::uvec3& tri = mesh.triangles[i];
+          if (tri.x >= n || tri.y >= n || tri.z >= n) return i;
+        }
+        return end;
+      });
+  if (t < mesh.triangles.size())
     for (int k = 0; k < 3; ++k)
       if (mesh.triangles[t][k] >= n)
         return "triangle " + std::to_string(t) + " refers to vertex " +
@@ -77,29 +90,50 @@ bool isDegenerate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
 
 std::optional<std::string> meshProblem(const TriangleMesh& mesh) {
   if (auto problem = structureProblem(mesh)) return problem;
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-    if (!spline::isFinite(mesh.positions[i]))
-      return "vertex " + std::to_string(i) + " has the non-finite position " +
-             vectorText(mesh.positions[i]) + "; positions must be finite";
-  for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
-    const glm::dvec3& n = mesh.normals[i];
-    if (!spline::isFinite(n) || !(std::abs(glm::length(n) - 1.0) <= 1e-6))
-      return "vertex " + std::to_string(i) + " has the normal " + vectorText(n) +
-             "; normals must be finite and of unit length";
-  }
-  for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
-    if (!spline::isFinite(mesh.uvs[i]))
-      return "vertex " + std::to_string(i) +
-             " has non-finite texture coordinates; they must be finite";
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+  // Each check finds the first offender (in parallel, the same one whatever the threads).
+  const auto first = [](std::size_t count, const auto& bad) {
+    return parallelFindFirst(count, kGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        if (bad(i)) return i;
+      return end;
+    });
+  };
+  if (const std::size_t i =
+          first(mesh.positions.size(),
+                [&](std::size_t i) { return !spline::isFinite(mesh.positions[i]); });
+      i < mesh.positions.size())
+    return "vertex " + std::to_string(i) + " has the non-finite position " +
+           vectorText(mesh.positions[i]) + "; positions must be finite";
+  if (const std::size_t i = first(mesh.normals.size(),
+                                  [&](std::size_t i) {
+                                    const glm::dvec3& n = mesh.normals[i];
+                                    return !spline::isFinite(n) ||
+                                           !(std::abs(glm::length(n) - 1.0) <= 1e-6);
+                                  });
+      i < mesh.normals.size())
+    return "vertex " + std::to_string(i) + " has the normal " + vectorText(mesh.normals[i]) +
+           "; normals must be finite and of unit length";
+  if (const std::size_t i =
+          first(mesh.uvs.size(), [&](std::size_t i) { return !spline::isFinite(mesh.uvs[i]); });
+      i < mesh.uvs.size())
+    return "vertex " + std::to_string(i) +
+           " has non-finite texture coordinates; they must be finite";
+  const auto repeated = [](const glm::uvec3& tri) {
+    return tri.x == tri.y || tri.y == tri.z || tri.x == tri.z;
+  };
+  const std::size_t t = first(mesh.triangles.size(), [&](std::size_t t) {
     const glm::uvec3& tri = mesh.triangles[t];
-    if (tri.x == tri.y || tri.y == tri.z || tri.x == tri.z)
+    return repeated(tri) ||
+           isDegenerate(mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
+  });
+  if (t < mesh.triangles.size()) {
+    const glm::uvec3& tri = mesh.triangles[t];
+    if (repeated(tri))
       return "triangle " + std::to_string(t) +
              " uses one vertex twice; a triangle needs three distinct vertices";
-    if (isDegenerate(mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]))
-      return "triangle " + std::to_string(t) + " (vertices " + std::to_string(tri.x) + ", " +
-             std::to_string(tri.y) + ", " + std::to_string(tri.z) +
-             ") has no area; triangles must not be degenerate";
+    return "triangle " + std::to_string(t) + " (vertices " + std::to_string(tri.x) + ", " +
+           std::to_string(tri.y) + ", " + std::to_string(tri.z) +
+           ") has no area; triangles must not be degenerate";
   }
   return std::nullopt;
 }
@@ -122,8 +156,11 @@ std::size_t removeUnusedVertices(TriangleMesh& mesh) {
   mesh.positions.resize(next);
   if (!mesh.normals.empty()) mesh.normals.resize(next);
   if (!mesh.uvs.empty()) mesh.uvs.resize(next);
-  for (glm::uvec3& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) t[k] = newIndex[t[k]];
+  if (removed > 0)
+    parallelRanges(mesh.triangles.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t t = begin; t < end; ++t)
+        for (int k = 0; k < 3; ++k) mesh.triangles[t][k] = newIndex[mesh.triangles[t][k]];
+    });
   return removed;
 }
 
@@ -134,10 +171,13 @@ void computeVertexNormals(TriangleMesh& mesh) {
     if (!spline::isFinite(n)) continue;
     for (int k = 0; k < 3; ++k) sums[t[k]] += n;
   }
-  for (glm::dvec3& n : sums) {
-    const double length = glm::length(n);
-    n = length > 0.0 && std::isfinite(length) ? n / length : glm::dvec3(0.0, 0.0, 1.0);
-  }
+  parallelRanges(sums.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      glm::dvec3& n = sums[i];
+      const double length = glm::length(n);
+      n = length > 0.0 && std::isfinite(length) ? n / length : glm::dvec3(0.0, 0.0, 1.0);
+    }
+  });
   mesh.normals = std::move(sums);
 }
 
@@ -145,26 +185,39 @@ MeshRepair removeDegenerateTriangles(TriangleMesh& mesh) {
   if (auto problem = structureProblem(mesh)) throw Error(SourceLoc{mesh.name, 0, 0}, *problem);
   MeshRepair repair;
 
-  // Drop the triangles that cannot be rendered.
-  std::erase_if(mesh.triangles, [&](const glm::uvec3& t) {
-    const bool bad = t.x == t.y || t.y == t.z || t.x == t.z ||
-                     isDegenerate(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
-    repair.removedTriangles += bad;
-    return bad;
+  // Drop the triangles that cannot be rendered (judged in parallel, removed in order).
+  std::vector<unsigned char> bad(mesh.triangles.size());
+  parallelRanges(mesh.triangles.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const glm::uvec3& t = mesh.triangles[i];
+      bad[i] = t.x == t.y || t.y == t.z || t.x == t.z ||
+               isDegenerate(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+    }
   });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    if (!bad[i]) mesh.triangles[kept++] = mesh.triangles[i];
+  repair.removedTriangles = mesh.triangles.size() - kept;
+  mesh.triangles.resize(kept);
+  std::vector<unsigned char>().swap(bad);
   repair.removedVertices = removeUnusedVertices(mesh);
 
   // Repair the attributes of the vertices that remain.
   if (!mesh.normals.empty()) {
+    std::vector<unsigned char> brokenNormal(mesh.normals.size());
+    parallelRanges(mesh.normals.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const glm::dvec3& n = mesh.normals[i];
+        const double length = glm::length(n);
+        if (spline::isFinite(n) && length > 1e-30 && std::isfinite(length))
+          mesh.normals[i] = n / length;
+        else
+          brokenNormal[i] = 1;
+      }
+    });
     std::vector<std::size_t> broken;
-    for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
-      const glm::dvec3& n = mesh.normals[i];
-      const double length = glm::length(n);
-      if (spline::isFinite(n) && length > 1e-30 && std::isfinite(length))
-        mesh.normals[i] = n / length;
-      else
-        broken.push_back(i);
-    }
+    for (std::size_t i = 0; i < brokenNormal.size(); ++i)
+      if (brokenNormal[i]) broken.push_back(i);
     if (!broken.empty()) {
       std::vector<glm::dvec3> keep = mesh.normals;
       computeVertexNormals(mesh);
@@ -198,8 +251,16 @@ void transformMesh(TriangleMesh& mesh, const glm::dmat4& worldFromObject) {
     throw Error(SourceLoc{mesh.name, 0, 0},
                 "the transform is singular (it flattens the object); scales must not be 0");
   const glm::dmat3 normalFromObject = glm::transpose(glm::inverse(linear));
-  for (glm::dvec3& p : mesh.positions) p = glm::dvec3(worldFromObject * glm::dvec4(p, 1.0));
-  for (glm::dvec3& n : mesh.normals) n = glm::normalize(normalFromObject * n);
+  parallelRanges(mesh.positions.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      glm::dvec3& p = mesh.positions[i];
+      p = glm::dvec3(worldFromObject * glm::dvec4(p, 1.0));
+    }
+  });
+  parallelRanges(mesh.normals.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      mesh.normals[i] = glm::normalize(normalFromObject * mesh.normals[i]);
+  });
   if (det < 0.0)
     for (glm::uvec3& t : mesh.triangles) std::swap(t.y, t.z);
 }

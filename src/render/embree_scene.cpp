@@ -1,9 +1,12 @@
 #include "render/embree_scene.h"
 
+#include <atomic>
 #include <cmath>
 #include <string>
 
 #include <glm/common.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "core/error.h"
 #include "render/surface_textures.h"
@@ -13,6 +16,9 @@
 namespace flypath::render {
 
 namespace {
+
+// Vertices or triangles per parallel range of the copy into Embree's buffers.
+constexpr std::size_t kCopyGrain = 1 << 14;
 
 [[noreturn]] void objectError(const scene::SceneObject& object, const std::string& message) {
   throw Error(object.source, "object '" + object.name + "': " + message);
@@ -24,7 +30,8 @@ EmbreeScene::~EmbreeScene() = default;
 
 EmbreeScene::EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool exactSpheres,
                          const std::vector<ShadingMaterial>* materials,
-                         const image::TextureCache* textures) {
+                         const image::TextureCache* textures,
+                         const std::function<void(std::size_t object)>& uploaded) {
   scene_.reset(rtcNewScene(device.handle()));
   device.throwIfError("creating the scene");
   // Static geometry, medium quality: the BVH is built once per sequence and Embree's
@@ -48,6 +55,7 @@ EmbreeScene::EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool e
                   : nullptr,
               textures);
     device.throwIfError(("adding object '" + object.name + "'").c_str());
+    if (uploaded) uploaded(i);
   }
 
   rtcCommitScene(handle());
@@ -78,44 +86,80 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
     objectError(object, "the mesh has " + std::to_string(mesh.normals.size()) + " normals for " +
                             std::to_string(vertexCount) + " vertices; one per vertex or none");
 
+  // Copied in parallel (over the calling arena's threads); each problem is reported at its
+  // first offender, the same whatever the thread count.
   MeshBuffers buffers;
   // One float of padding: Embree loads each vertex as 16 bytes.
   buffers.positions.resize(3 * vertexCount + 1, 0.0f);
-  for (std::size_t v = 0; v < vertexCount; ++v) {
-    const glm::dvec3& p = mesh.positions[v];
+  std::atomic<std::size_t> badVertex{vertexCount};
+  const auto noteBad = [](std::atomic<std::size_t>& first, std::size_t at) {
+    std::size_t seen = first.load();
+    while (at < seen && !first.compare_exchange_weak(seen, at)) {
+    }
+  };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexCount, kCopyGrain),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t v = range.begin(); v < range.end(); ++v) {
+                        const glm::dvec3& p = mesh.positions[v];
+                        const glm::vec3 q(p);
+                        if (!(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))) {
+                          noteBad(badVertex, v);
+                          break;  // later vertices of this range cannot come first
+                        }
+                        buffers.positions[3 * v + 0] = q.x;
+                        buffers.positions[3 * v + 1] = q.y;
+                        buffers.positions[3 * v + 2] = q.z;
+                      }
+                    });
+  if (const std::size_t v = badVertex.load(); v < vertexCount) {
     // Embree silently drops primitives with a non-finite corner; say so instead.
-    if (!spline::isFinite(p))
+    if (!spline::isFinite(mesh.positions[v]))
       objectError(object, "vertex " + std::to_string(v) +
                               " has a non-finite position; positions must be finite");
-    const glm::vec3 q(p);
-    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-      objectError(object, "vertex " + std::to_string(v) +
-                              " lies beyond single precision; coordinates must be below 3e38");
-    buffers.positions[3 * v + 0] = q.x;
-    buffers.positions[3 * v + 1] = q.y;
-    buffers.positions[3 * v + 2] = q.z;
+    objectError(object, "vertex " + std::to_string(v) +
+                            " lies beyond single precision; coordinates must be below 3e38");
   }
-  buffers.indices.resize(3 * mesh.triangles.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+  const std::size_t triangleCount = mesh.triangles.size();
+  buffers.indices.resize(3 * triangleCount);
+  std::atomic<std::size_t> badTriangle{triangleCount};
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, triangleCount, kCopyGrain),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t t = range.begin(); t < range.end(); ++t) {
+          const glm::uvec3& triangle = mesh.triangles[t];
+          if (triangle.x >= vertexCount || triangle.y >= vertexCount || triangle.z >= vertexCount) {
+            noteBad(badTriangle, t);
+            break;
+          }
+          buffers.indices[3 * t + 0] = triangle.x;
+          buffers.indices[3 * t + 1] = triangle.y;
+          buffers.indices[3 * t + 2] = triangle.z;
+        }
+      });
+  if (const std::size_t t = badTriangle.load(); t < triangleCount)
     for (int k = 0; k < 3; ++k) {
       const unsigned index = mesh.triangles[t][k];
       if (index >= vertexCount)
         objectError(object, "triangle " + std::to_string(t) + " refers to vertex " +
                                 std::to_string(index) + "; the mesh has " +
                                 std::to_string(vertexCount) + " vertices");
-      buffers.indices[3 * t + k] = index;
     }
   if (!mesh.normals.empty()) {
     buffers.normals.resize(3 * vertexCount);
-    for (std::size_t v = 0; v < vertexCount; ++v) {
-      // A broken normal becomes 0, which shading replaces by the geometric normal.
-      const glm::dvec3& n = mesh.normals[v];
-      const bool usable = spline::isFinite(n) && glm::length(n) > 1e-12;
-      const glm::vec3 unit = usable ? glm::vec3(glm::normalize(n)) : glm::vec3(0.0f);
-      buffers.normals[3 * v + 0] = unit.x;
-      buffers.normals[3 * v + 1] = unit.y;
-      buffers.normals[3 * v + 2] = unit.z;
-    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexCount, kCopyGrain),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t v = range.begin(); v < range.end(); ++v) {
+                          // A broken normal becomes 0, which shading replaces by the
+                          // geometric normal.
+                          const glm::dvec3& n = mesh.normals[v];
+                          const bool usable = spline::isFinite(n) && glm::length(n) > 1e-12;
+                          const glm::vec3 unit =
+                              usable ? glm::vec3(glm::normalize(n)) : glm::vec3(0.0f);
+                          buffers.normals[3 * v + 0] = unit.x;
+                          buffers.normals[3 * v + 1] = unit.y;
+                          buffers.normals[3 * v + 2] = unit.z;
+                        }
+                      });
   }
 
   if (mesh.uvs.size() == vertexCount) {
@@ -163,8 +207,7 @@ void EmbreeScene::addMesh(RTCDevice device, const scene::SceneObject& object, in
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                              buffers.positions.data(), 0, 3 * sizeof(float), vertexCount);
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                             buffers.indices.data(), 0, 3 * sizeof(std::uint32_t),
-                             mesh.triangles.size());
+                             buffers.indices.data(), 0, 3 * sizeof(std::uint32_t), triangleCount);
 
   GeometryRecord record;
   record.kind = GeometryKind::Triangles;

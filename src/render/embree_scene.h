@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -60,9 +61,13 @@ class EmbreeScene {
   // any error Embree reports. With `materials` (the shading materials of scene.materials),
   // meshes whose material has a normal map get tangents, and cut-out or single-sided ones
   // Embree filter functions (render/surface_textures.h) that look up `textures`.
+  // `uploaded(i)`, when given, is called once object i's triangles are copied into Embree's
+  // buffers, before the BVH is built: a caller that owns the scene frees the mesh there, so
+  // that a big mesh is not held twice while the BVH's memory grows.
   EmbreeScene(EmbreeDevice& device, const scene::Scene& scene, bool exactSpheres,
               const std::vector<ShadingMaterial>* materials = nullptr,
-              const image::TextureCache* textures = nullptr);
+              const image::TextureCache* textures = nullptr,
+              const std::function<void(std::size_t object)>& uploaded = {});
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;

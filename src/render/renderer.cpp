@@ -53,7 +53,8 @@ ShadingMaterial texturedShadingMaterial(const scene::Material& material, const s
 // Declared in the order of construction; destroyed in reverse, so the per-thread tracers go
 // before the scene they trace and the scene before its device.
 struct Renderer::Impl {
-  Impl(const scene::Scene& scene, const RenderOptions& options)
+  // `release`: the same scene, whose meshes may be freed once uploaded, or null.
+  Impl(const scene::Scene& scene, const RenderOptions& options, scene::Scene* release)
       : options(options),
         settings(resolveSettings(scene.render, options)),
         arena(settings.threads),
@@ -65,8 +66,12 @@ struct Renderer::Impl {
     const Clock::time_point start = Clock::now();
     // Inside the arena, so that Embree's TBB-parallel build uses the requested threads.
     arena.execute([&] {
-      embreeScene =
-          std::make_unique<EmbreeScene>(device, scene, options.exactSpheres, &materials, &textures);
+      const auto uploaded = [release](std::size_t object) {
+        release->objects[object].mesh = geometry::TriangleMesh();
+      };
+      embreeScene = std::make_unique<EmbreeScene>(
+          device, scene, options.exactSpheres, &materials, &textures,
+          release ? std::function<void(std::size_t)>(uploaded) : nullptr);
     });
     stats.sceneBuildSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     lights = std::make_unique<LightSampler>(scene, *embreeScene, materials);
@@ -102,7 +107,10 @@ struct Renderer::Impl {
 };
 
 Renderer::Renderer(const scene::Scene& scene, const RenderOptions& options)
-    : impl_(std::make_unique<Impl>(scene, options)) {}
+    : impl_(std::make_unique<Impl>(scene, options, nullptr)) {}
+
+Renderer::Renderer(scene::Scene& scene, const RenderOptions& options, ReleaseMeshes)
+    : impl_(std::make_unique<Impl>(scene, options, &scene)) {}
 
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;

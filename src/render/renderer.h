@@ -30,6 +30,9 @@ namespace flypath::render {
 // largest step between them below a pixel for a streak of up to 256 pixels.
 inline constexpr int kShutterInstants = 256;
 
+// Renderer's tag: free the scene's meshes once they are uploaded.
+struct ReleaseMeshes {};
+
 class Renderer {
  public:
   // Checks the options and the scene (materials, lights, meshes), creates the Embree device
@@ -37,6 +40,10 @@ class Renderer {
   // for bad geometry), and for any error Embree reports. The scene is copied where the
   // renderer needs it; `scene` may go away afterwards.
   explicit Renderer(const scene::Scene& scene, const RenderOptions& options = {});
+  // The same, and frees each object's triangles (scene.objects[i].mesh) as soon as Embree's
+  // buffers hold them, before the BVH is built: for a caller that needs the meshes no more,
+  // so that a big mesh is not held twice while the BVH's memory grows.
+  Renderer(scene::Scene& scene, const RenderOptions& options, ReleaseMeshes);
   ~Renderer();
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;

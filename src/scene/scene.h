@@ -114,6 +114,9 @@ struct SceneObject {
   // The largest measured distance between the exact surface and `mesh`, in world units
   // (0 for meshes and planes, which are exact).
   double maxDeviation = 0.0;
+  // How many threads tessellated its patches (a render's --threads bounds them); 0 for what
+  // is not tessellated from patches.
+  int tessellationThreads = 0;
   struct Sphere {
     glm::dvec3 center{0.0};
     double radius = 1.0;

@@ -118,6 +118,7 @@ SceneObject buildObject(const ObjectDescription& description) {
         geometry::tessellate(nurbs->patches, options, object.name);
     object.mesh = std::move(tessellation.mesh);
     object.maxDeviation = tessellation.maxDeviation * stretch;
+    object.tessellationThreads = tessellation.threads;
   } else if (const auto* mesh = std::get_if<MeshShape>(&description.shape)) {
     // One mesh in the object's own material (the file's materials are not used).
     // The first part is moved, not copied: a big mesh is held once.
@@ -181,7 +182,13 @@ void loadEnvironmentMap(Environment& environment) {
 
 }  // namespace
 
-Scene buildScene(const SceneDescription& description, const BuildProgress& progress) {
+Scene buildScene(const SceneDescription& description, const BuildProgress& progress,
+                 geometry::WorkerThreads* workers) {
+  if (workers) {
+    Scene scene;
+    workers->run([&] { scene = buildScene(description, progress, nullptr); });
+    return scene;
+  }
   Scene scene;
   scene.file = description.file;
   scene.render = description.render;

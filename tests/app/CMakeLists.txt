@@ -12,7 +12,7 @@ if(FLYPATH_BUILD_TESTS)
       plot_command_test.cpp output_folder_test.cpp plot_view_test.cpp authored_path_command_test.cpp
       render_faults_test.cpp quick_start_test.cpp render_budget_test.cpp
       export_command_test.cpp render_video_test.cpp
-      oiio_loading_test.cpp
+      oiio_loading_test.cpp render_threads_test.cpp
     LIBS ${flypath_app_test_libs})
   flypath_add_test(app_image_test
     SOURCES render_command_test.cpp plot_view_browser_test.cpp gltf_render_test.cpp

@@ -17,6 +17,7 @@ if(FLYPATH_BUILD_TESTS)
       surface_tessellator_test.cpp
       surface_tessellator_threads_test.cpp
       triangle_mesh_test.cpp
+      worker_threads_test.cpp
     LIBS flypath_geometry TBB::tbb)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
