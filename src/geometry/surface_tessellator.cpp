@@ -665,9 +665,11 @@ class PatchTessellator {
         plainGrid(ua, ub, va, vb, nu, nv, bottom, top, left, right);
       else
         stitchedGrid(ua, ub, va, vb, std::max(nu, 2), std::max(nv, 2), bottom, top, left, right);
+      // Only the largest deviation counts: a triangle is measured exactly only where it could
+      // raise it (see distanceToSurface's `enough`), so the figure is the exact one.
       double worst = 0.0;
       for (std::size_t t = triangleMark; t < triangles_.size(); ++t)
-        worst = std::max(worst, deviation(triangles_[t]));
+        worst = std::max(worst, deviation(triangles_[t], std::max(maxDeviation_, worst)));
       maxDeviation_ = std::max(maxDeviation_, worst);
       splitCreaseVertices(i, j, triangleMark);
       return;
@@ -680,6 +682,7 @@ class PatchTessellator {
     double scale = 1.0;
     double bestExcess = HUGE_VAL;
     int bestAttempt = 0;
+    const double accept = std::max(options_.tolerance, noise_);
     for (int attempt = 0;; ++attempt) {
       const CellPlan plan = planCell(ua, ub, va, vb, density, scale);
       checkBudget(2.0 * (double(plan.across.size()) + 2.0) * (plan.widest + 1) +
@@ -693,9 +696,15 @@ class PatchTessellator {
       else
         rowsCell(plan, bottom, top, left, right);
 
+      // Measured exactly only where a triangle could change the outcome: exceed the
+      // tolerance (then its exact deviation sizes the next layout) or raise the largest
+      // deviation so far. Below min(largest, tolerance) a triangle's search stops as soon as
+      // it is there (distanceToSurface's `enough`), which changes neither the decision nor
+      // maxDeviation: both are those of the exact measure, bit for bit.
       double worst = 0.0;
       for (std::size_t t = triangleMark; t < triangles_.size(); ++t)
-        worst = std::max(worst, deviation(triangles_[t]));
+        worst = std::max(
+            worst, deviation(triangles_[t], std::min(std::max(maxDeviation_, worst), accept)));
       // Done when within the tolerance; given up when refining stopped helping (two finer
       // layouts in a row that did not bring the best excess over the tolerance down by 5%: a
       // deviation that is not interpolation error) or after kMaxRefinements. A finer layout
@@ -706,8 +715,7 @@ class PatchTessellator {
         bestExcess = excess;
         bestAttempt = attempt;
       }
-      if (worst <= std::max(options_.tolerance, noise_) || attempt == kMaxRefinements ||
-          (!plain && attempt - bestAttempt >= 2)) {
+      if (worst <= accept || attempt == kMaxRefinements || (!plain && attempt - bestAttempt >= 2)) {
         maxDeviation_ = std::max(maxDeviation_, worst);
         splitCreaseVertices(i, j, triangleMark);
         return;
@@ -939,10 +947,10 @@ class PatchTessellator {
     }
   }
 
-  double deviation(const glm::uvec3& t) const {
+  double deviation(const glm::uvec3& t, double enough) const {
     const glm::dvec3 p[3] = {positions_[t.x], positions_[t.y], positions_[t.z]};
     const glm::dvec2 q[3] = {params_[t.x], params_[t.y], params_[t.z]};
-    return triangleDeviation(s_, p, q);
+    return triangleDeviation(s_, p, q, enough);
   }
 
   TriangleMesh toMesh() {
@@ -1009,13 +1017,13 @@ std::optional<std::string> optionsProblem(const TessellationOptions& options) {
 }
 
 double distanceToSurface(const NurbsSurface& surface, const glm::dvec3& point, glm::dvec2 param,
-                         glm::dvec2 reach) {
+                         glm::dvec2 reach, double enough) {
   const spline::ParamRange du = surface.domainU(), dv = surface.domainV();
   const glm::dvec2 lo = glm::max(glm::dvec2(du.begin, dv.begin), param - reach);
   const glm::dvec2 hi = glm::min(glm::dvec2(du.end, dv.end), param + reach);
   spline::SurfaceDerivatives d = spline::evaluateDerivatives(surface, param.x, param.y);
   double best = glm::length(d.position - point);
-  for (int step = 0; step < kProjectionSteps && best > 0.0; ++step) {
+  for (int step = 0; step < kProjectionSteps && best > enough; ++step) {
     // Gauss-Newton on |S(u, v) - point|^2: J^T J delta = -J^T r, J = [S_u S_v], a
     // vanishing fraction of the diagonal added where J loses rank (a pole).
     const glm::dvec3 r = d.position - point;
@@ -1049,7 +1057,7 @@ double distanceToSurface(const NurbsSurface& surface, const glm::dvec3& point, g
 }
 
 double triangleDeviation(const NurbsSurface& surface, const glm::dvec3 (&positions)[3],
-                         const glm::dvec2 (&params)[3]) {
+                         const glm::dvec2 (&params)[3], double enough) {
   static constexpr double kWeights[4][3] = {
       {0.5, 0.5, 0.0}, {0.0, 0.5, 0.5}, {0.5, 0.0, 0.5}, {1.0 / 3, 1.0 / 3, 1.0 / 3}};
   // The search stays near the triangle: within twice its extent in the parameters.
@@ -1061,7 +1069,7 @@ double triangleDeviation(const NurbsSurface& surface, const glm::dvec3 (&positio
   for (const auto& w : kWeights) {
     const glm::dvec3 p = w[0] * positions[0] + w[1] * positions[1] + w[2] * positions[2];
     const glm::dvec2 q = w[0] * params[0] + w[1] * params[1] + w[2] * params[2];
-    worst = std::max(worst, distanceToSurface(surface, p, q, reach));
+    worst = std::max(worst, distanceToSurface(surface, p, q, reach, enough));
   }
   return worst;
 }

@@ -92,18 +92,22 @@ Tessellation tessellate(const spline::NurbsSurface& surface, const TessellationO
 Tessellation tessellate(std::span<const spline::NurbsSurface> patches,
                         const TessellationOptions& options, const std::string& name = {});
 
-// The distance from `point` to `surface` near the parameters `param`: up to 4 Gauss-Newton
+// The distance from `point` to `surface` near the parameters `param`: up to 8 Gauss-Newton
 // steps towards the closest surface point, each kept only if it comes closer, within the
 // domain and within `reach` of `param` in each parameter (the triangle's neighbourhood, not
 // another part of the surface that folds back close by); the distance to the last point
 // kept (an upper bound, exact once converged). triangleDeviation's reach is twice the
-// triangle's extent in each parameter.
+// triangle's extent in each parameter. With `enough` > 0 the search stops at the first point
+// within `enough` of `point`: the result is then a distance <= enough (an upper bound), and
+// otherwise the same as with enough = 0, bit for bit; what only asks "within enough?" or
+// "beyond the largest so far?" gets the exact answer at a fraction of the steps.
 double distanceToSurface(const spline::NurbsSurface& surface, const glm::dvec3& point,
-                         glm::dvec2 param, glm::dvec2 reach);
+                         glm::dvec2 param, glm::dvec2 reach, double enough = 0.0);
 
 // The deviation of one triangle against `surface` as defined above; `params` are the domain
-// parameters (u, v) of its corners.
+// parameters (u, v) of its corners. With `enough` > 0 (see distanceToSurface) a result
+// <= enough is an upper bound, one above it the exact deviation.
 double triangleDeviation(const spline::NurbsSurface& surface, const glm::dvec3 (&positions)[3],
-                         const glm::dvec2 (&params)[3]);
+                         const glm::dvec2 (&params)[3], double enough = 0.0);
 
 }  // namespace flypath::geometry
