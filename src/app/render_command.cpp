@@ -643,7 +643,10 @@ void registerRenderCommand(CLI::App& app) {
       ->add_option("--bounces", options->bounces,
                    "Maximum bounces (default: the scene's; 0 = direct light only)")
       ->check(wholeNumber(0, parse::kMaxBounces));
-  command->add_option("--threads", options->threads, "Worker threads (default 0: all cores)")
+  command
+      ->add_option("--threads", options->threads,
+                   "Threads for all the work: reading and tessellating the scene, its BVH, the "
+                   "frames (default 0: all cores)")
       ->check(wholeNumber(0, 1024));
   command->add_flag("--preview", options->preview,
                     "Fast low-quality pass: a quarter of the size, 1 spp, 1 bounce");

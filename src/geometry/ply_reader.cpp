@@ -1,6 +1,7 @@
 #include "geometry/ply_reader.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -14,12 +15,16 @@
 #include "core/error.h"
 #include "geometry/mesh_file_text.h"
 #include "geometry/ply_header.h"
+#include "geometry/worker_threads.h"
 
 namespace flypath::geometry {
 
 namespace {
 
 using mesh_text::isBlank;
+
+// Rows per parallel range of a binary body.
+constexpr std::size_t kRowGrain = 1 << 14;
 
 enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 
@@ -352,24 +357,70 @@ ImportedModel readPlyFile(const std::filesystem::path& file, const SourceLoc& lo
         rowBytes = property.list || rowBytes == std::size_t(-1) ? std::size_t(-1)
                                                                 : rowBytes + sizeOf(property.type);
       }
-      // Binary rows of fixed size, all there: read straight from their offsets.
+      // Binary rows of fixed size, all there: read straight from their offsets, in parallel.
       std::size_t row = 0;
       if (!body.ascii() && rowBytes != std::size_t(-1) &&
           body.remaining() / std::max<std::size_t>(rowBytes, 1) >= element.count) {
         const bool swap = body.swapped();
-        for (; row < element.count; ++row) {
-          const char* base = body.position();
-          if (isVertex) {
-            auto at = [&](int k) {
-              return binaryValue(base + offsets[std::size_t(k)],
-                                 element.properties[std::size_t(k)].type, swap);
-            };
-            mesh.positions[row] = glm::dvec3(at(layout.x), at(layout.y), at(layout.z));
-            if (layout.nx >= 0)
-              mesh.normals[row] = glm::dvec3(at(layout.nx), at(layout.ny), at(layout.nz));
-            if (layout.u >= 0) mesh.uvs[row] = glm::dvec2(at(layout.u), at(layout.v));
+        const char* const first = body.position();
+        if (isVertex)
+          parallelRanges(element.count, kRowGrain, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t r = begin; r < end; ++r) {
+              const char* base = first + r * rowBytes;
+              auto at = [&](int k) {
+                return binaryValue(base + offsets[std::size_t(k)],
+                                   element.properties[std::size_t(k)].type, swap);
+              };
+              mesh.positions[r] = glm::dvec3(at(layout.x), at(layout.y), at(layout.z));
+              if (layout.nx >= 0)
+                mesh.normals[r] = glm::dvec3(at(layout.nx), at(layout.ny), at(layout.nz));
+              if (layout.u >= 0) mesh.uvs[r] = glm::dvec2(at(layout.u), at(layout.v));
+            }
+          });
+        body.advance(element.count * rowBytes);
+        row = element.count;
+      }
+      // Binary faces that are all triangles of one index list (what flypath and most writers
+      // write): rows of one size, so read in parallel. Anything else (a polygon, an index out
+      // of range, a short file) goes the row-by-row way below, which says where.
+      if (!body.ascii() && isFace && element.properties.size() == 1 &&
+          isInteger(element.properties[0].type) && element.count > 0) {
+        const Property& list = element.properties[0];
+        const std::size_t countBytes = sizeOf(list.countType), itemBytes = sizeOf(list.type);
+        const std::size_t triangleBytes = countBytes + 3 * itemBytes;
+        if (body.remaining() / triangleBytes >= element.count) {
+          const bool swap = body.swapped();
+          const char* const first = body.position();
+          const double vertices = double(mesh.positions.size());
+          std::vector<glm::uvec3> triangles(element.count);
+          std::atomic<bool> uniform{true};
+          parallelRanges(element.count, kRowGrain, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t r = begin; r < end && uniform.load(std::memory_order_relaxed); ++r) {
+              const char* base = first + r * triangleBytes;
+              if (binaryValue(base, list.countType, swap) != 3.0) {
+                uniform = false;
+                return;
+              }
+              for (int i = 0; i < 3; ++i) {
+                const double index =
+                    binaryValue(base + countBytes + std::size_t(i) * itemBytes, list.type, swap);
+                if (!(index >= 0 && index < vertices)) {
+                  uniform = false;
+                  return;
+                }
+                triangles[r][i] = std::uint32_t(index);
+              }
+            }
+          });
+          if (uniform.load()) {
+            if (mesh.triangles.empty())
+              mesh.triangles = std::move(triangles);
+            else
+              mesh.triangles.insert(mesh.triangles.end(), triangles.begin(), triangles.end());
+            trianglesRead += element.count;
+            body.advance(element.count * triangleBytes);
+            row = element.count;
           }
-          body.advance(rowBytes);
         }
       }
       // Binary faces of one index list, as flypath and most writers write them.

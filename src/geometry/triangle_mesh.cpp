@@ -143,6 +143,8 @@ std::size_t removeUnusedVertices(TriangleMesh& mesh) {
   std::vector<unsigned> newIndex(mesh.positions.size(), kUnused);
   for (const glm::uvec3& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) newIndex[t[k]] = 0;
+  // Nothing unused (a mesh read or repaired once already): nothing to move.
+  if (std::find(newIndex.begin(), newIndex.end(), kUnused) == newIndex.end()) return 0;
   unsigned next = 0;
   for (std::size_t i = 0; i < newIndex.size(); ++i) {
     if (newIndex[i] == kUnused) continue;

@@ -4,12 +4,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "geometry/mesh_writer.h"
+#include "geometry/worker_threads.h"
 
 namespace flypath::geometry {
 namespace {
@@ -108,6 +111,69 @@ TEST_F(PlyReader, BinaryRoundTripThroughTheMeshWriter) {
   const ImportedModel bigModel = readPlyFile(write("big.ply", big), {});
   ASSERT_EQ(bigModel.parts[0].mesh.triangleCount(), 1u);
   EXPECT_EQ(bigModel.parts[0].mesh.positions[2], glm::dvec3(0, 3, 0));
+}
+
+// A big binary file (more rows than one parallel range): read in parallel, it gives the same
+// mesh with 1 and 2 threads as the writer wrote (normals renormalized, to the last bit the same
+// with either); a quad, or an index out of range, far into the faces sends it the row-by-row
+// way, which still reads the quad as two triangles and names the byte just past the bad index
+// (where every binary error points).
+TEST_F(PlyReader, BigBinaryFilesReadInParallelAndFallBackWhereTheRowsDiffer) {
+  TriangleMesh grid;
+  grid.name = "grid";
+  const int n = 201;  // 201 x 201 vertices, 80,000 triangles
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k)
+      grid.positions.emplace_back(i * 0.1, k * 0.1, 0.01 * ((i * 7 + k * 3) % 11));
+  for (int i = 0; i + 1 < n; ++i)
+    for (int k = 0; k + 1 < n; ++k) {
+      const unsigned a = unsigned(i * n + k), b = a + 1, c = a + unsigned(n), d = c + 1;
+      grid.triangles.emplace_back(a, c, b);
+      grid.triangles.emplace_back(b, c, d);
+    }
+  computeVertexNormals(grid);
+  const fs::path file = folder_ / "grid.ply";
+  writeMeshes(file, std::span(&grid, 1), MeshFileFormat::kPlyBinary);
+  TriangleMesh read[2];
+  for (int threads : {1, 2}) {
+    WorkerThreads workers(threads);
+    workers.run([&] { read[threads - 1] = readPlyFile(file, {}).parts.at(0).mesh; });
+    EXPECT_EQ(read[threads - 1].triangles, grid.triangles) << threads << " threads";
+    EXPECT_EQ(read[threads - 1].positions, grid.positions) << threads << " threads";
+    ASSERT_EQ(read[threads - 1].normals.size(), grid.normals.size());
+    for (std::size_t i = 0; i < grid.normals.size(); ++i)
+      ASSERT_NEAR(glm::length(read[threads - 1].normals[i] - grid.normals[i]), 0.0, 1e-15) << i;
+  }
+  EXPECT_EQ(read[1].normals, read[0].normals);
+
+  // The file's bytes: the header, then the vertices (6 doubles each), then the faces (a
+  // uchar count and three uint indices each).
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::size_t facesAt = bytes.size() - grid.triangles.size() * 13;
+  ASSERT_EQ(std::uint8_t(bytes[facesAt]), 3u);
+  // Face 70,000 out of range: the row-by-row way names its byte.
+  std::string bad = bytes;
+  const std::size_t badIndexAt = facesAt + 70000 * 13 + 1 + 4;
+  const std::uint32_t huge = 99999999;
+  std::memcpy(&bad[badIndexAt], &huge, 4);
+  EXPECT_EQ(errorOf(bad), prefix() + "byte " + std::to_string(badIndexAt + 4) +
+                              ": the face element's row 70001 of 80000 refers to vertex 99999999; "
+                              "the file has 40401 vertices (0-based)");
+  // The last face a quad (one more index, the header's count unchanged): two triangles there.
+  std::string quad = bytes;
+  const std::size_t lastAt = facesAt + (grid.triangles.size() - 1) * 13;
+  quad[lastAt] = 4;
+  const std::uint32_t extra = 0;
+  quad.append(reinterpret_cast<const char*>(&extra), 4);
+  const TriangleMesh withQuad = readPlyFile(write("quad.ply", quad), {}).parts.at(0).mesh;
+  ASSERT_EQ(withQuad.triangleCount(), grid.triangles.size() + 1);
+  EXPECT_EQ(withQuad.triangles[grid.triangles.size() - 1], grid.triangles.back());
+  const glm::uvec3 last = grid.triangles.back();
+  EXPECT_EQ(withQuad.triangles.back(), glm::uvec3(last.x, last.z, 0));
 }
 
 // Found by fuzzing (tests/fuzz/regressions/mesh_ply/ply-list-count-1e29.ply): a list count
