@@ -76,3 +76,5 @@ add_subdirectory(sequence)
 add_subdirectory(viewer)
 add_subdirectory(export)
 add_subdirectory(core)
+# Sanitizer builds only: the canaries proving the sanitizers are on.
+add_subdirectory(sanitize)
