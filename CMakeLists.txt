@@ -38,19 +38,22 @@ if(FLYPATH_NATIVE)
   target_compile_options(flypath_warnings INTERFACE -march=native)
 endif()
 
-# tools/test.sh --sanitize: ASan + UBSan over every target, in its own build folder. Every
-# undefined behaviour is an error (no recovery), so a test that triggers one fails.
+# tools/test.sh --sanitize: ASan + UBSan over every target, in its own build folder
+# (tools/sanitize/configure.sh: clang, OSS-Fuzz's -O1 -gline-tables-only). Every undefined
+# behaviour is an error (no recovery), so a test that triggers one fails; the canaries of
+# tests/sanitize prove that the sanitizers are on.
 if(FLYPATH_SANITIZE OR FLYPATH_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# tools/fuzz.sh: every library instrumented for libFuzzer's coverage feedback.
+# tools/fuzz.sh: every library instrumented for libFuzzer's coverage feedback
+# (-fsanitize=fuzzer-no-link, in src/CMakeLists.txt: the libraries, not the tests, whose code
+# runs faster without the coverage hooks).
 if(FLYPATH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "FLYPATH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Build time (CI builds cold, without a compiler cache, on 2 cores; README "Tests and

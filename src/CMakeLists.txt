@@ -2,6 +2,11 @@
 # core <- spline (GLM only) <- path, geometry (Assimp) <- scene <- render (Embree, TBB)
 #      <- image (OpenImageIO), sequence, plot (Cairo; path, geometry) <- viewer (three.js page)
 #      <- parse (YAML) <- app.
+# A fuzzing build (FLYPATH_FUZZ, top-level CMakeLists.txt): every library and program here
+# instrumented for libFuzzer's coverage feedback.
+if(FLYPATH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 add_subdirectory(core)
 add_subdirectory(spline)
 add_subdirectory(geometry)

@@ -52,6 +52,13 @@ function(flypath_add_test name)
     FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLYPATH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+  # Sanitizer builds: also the whole executable as one test, NAME.whole, for the slice CI runs
+  # (tools/test.sh --sanitize=quick): one process instead of one per test, since each process
+  # pays the sanitizers' start-up (and image tests OpenImageIO's ~260 libraries under ASan);
+  # $GTEST_FILTER leaves tests out. The full run (--sanitize) runs the tests one by one.
+  if(FLYPATH_SANITIZE OR FLYPATH_FUZZ)
+    add_test(NAME ${name}.whole COMMAND ${name})
+  endif()
 endfunction()
 
 # flypath_add_benchmark(NAME source... LIBS lib...): a Google Benchmark executable, not a test.

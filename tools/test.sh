@@ -1,16 +1,22 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds flypath with its tests, and runs the whole suite (ctest).
 #   tools/test.sh                    Release build (build/), every test
-#   tools/test.sh --sanitize         ASan + UBSan build of everything (build-sanitize/), every test
-#   tools/test.sh --sanitize=quick   the same for the libraries below the renderer: spline, path,
-#                                    geometry, sequence and parse tests and the fuzz replays
-#   tools/test.sh --fuzz SECONDS     every libFuzzer target for SECONDS each (tools/fuzz.sh)
+#   tools/test.sh --sanitize         clang ASan + UBSan build of everything (build-sanitize/,
+#                                    tools/sanitize/configure.sh), every test one by one
+#   tools/test.sh --sanitize=quick   the slice CI runs, in the same folder: the tests of core,
+#                                    spline, path, geometry (mesh readers), sequence, parse and
+#                                    image (through the OpenImageIO module), each executable as
+#                                    one process, without the few that take seconds under ASan;
+#                                    the fuzz replays; the sanitizer canaries (tests/sanitize)
+#   tools/test.sh --fuzz SECONDS     every libFuzzer target for SECONDS each (tools/fuzz.sh, in
+#                                    the same folder; FLYPATH_JOBS targets at a time)
 #   tools/test.sh --farm             installs slurm-wlm, munge and GNU parallel, then runs the
 #                                    real farm tests (tests/farm/): Slurm and GNU parallel
 #   tools/test.sh --ci               what CI runs (.ci/run): the Release suite, --sanitize=quick
-#                                    and --fuzz 10
+#                                    and --fuzz 20
 # Flags combine; the Release suite runs unless only other flags are given.
-# Environment: FLYPATH_BUILD_DIR (default build), FLYPATH_JOBS (default nproc).
+# Environment: FLYPATH_BUILD_DIR (default build), FLYPATH_SANITIZE_DIR (default
+# build-sanitize), FLYPATH_JOBS (default nproc).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${FLYPATH_BUILD_DIR:-$root/build}
@@ -24,8 +30,8 @@ while [ $# -gt 0 ]; do
     --fuzz) fuzz=${2:?--fuzz needs SECONDS}; shift; release=0 ;;
     --fuzz=*) fuzz=${1#--fuzz=} release=0 ;;
     --farm) farm=1 release=0 ;;
-    --ci) release=1 sanitize=quick fuzz=10 ;;
-    -h | --help) sed -n '2,13p' "$0"; exit 0 ;;
+    --ci) release=1 sanitize=quick fuzz=20 ;;
+    -h | --help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "tools/test.sh: unknown option '$1' (see tools/test.sh --help)" >&2; exit 2 ;;
   esac
   shift
@@ -49,32 +55,71 @@ if [ $release -eq 1 ]; then
   step_end "Release suite"
 fi
 
+san_dir=${FLYPATH_SANITIZE_DIR:-$root/build-sanitize}
 if [ -n "$sanitize" ]; then
-  # Every leak, overflow and undefined behaviour fails the test that triggers it.
-  san_dir=$root/build-sanitize
-  launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S "$root" -B "$san_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLYPATH_SANITIZE=ON \
-    -DFLYPATH_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
-  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1
+  # One clang ASan + UBSan build folder (tools/sanitize/configure.sh), shared with
+  # tools/fuzz.sh. Every leak, overflow and undefined behaviour fails the test that triggers it;
+  # the canaries (tests/sanitize) fail if the sanitizers are not on.
+  step_start
+  "$root/tools/sanitize/configure.sh" "$san_dir"
+  # new_delete_type_mismatch=0: OpenImageIO 2.4.7's TextureSystem::destroy deletes its
+  # TextureSystemImpl through a pointer of another type (sized delete of 1 byte for 184), in
+  # every process that drops a TextureCache; flypath's own code has -Wdelete-non-virtual-dtor
+  # (-Wall) for that mistake.
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS=suppressions=$root/tools/sanitize/lsan.supp:print_suppressions=0
-  start=$(date +%s)
   if [ "$sanitize" = quick ]; then
-    targets=(spline_test path_test geometry_test sequence_test parse_test fuzz_replay_path_loader
-      fuzz_replay_scene_loader fuzz_replay_mesh_obj fuzz_replay_mesh_ply fuzz_replay_sequence)
+    suites=(core_test spline_test path_test geometry_test sequence_test parse_test image_test)
+    targets=("${suites[@]}" sanitizer_canary_heap_overflow sanitizer_canary_signed_overflow)
+    for t in path_loader scene_loader mesh_obj mesh_ply sequence; do
+      targets+=("fuzz_replay_$t")
+      [ -n "$fuzz" ] && targets+=("fuzz_$t")  # built here, in the same build command
+    done
     cmake --build "$san_dir" -j "$jobs" --target "${targets[@]}"
-    ctest --test-dir "$san_dir" --output-on-failure -j "$jobs" \
-      -R '^(spline_test|path_test|geometry_test|sequence_test|parse_test|fuzz_replay_)'
+    step_end "sanitizer build ($sanitize)"
+    step_start
+    # Left out of the slice (the full run has them): the tests that take 3 s or more under
+    # ASan at -O1 (tessellating at fine tolerances, arc lengths and timings over dense
+    # samples, an image cut at every byte), about 90% of the slice's test time.
+    slow=(
+      SurfaceTessellator.DeviationStaysWithinToleranceOnRandomPatches
+      SurfaceTessellator.FlatRegionsGetFewTrianglesCurvedRegionsMany
+      SurfaceTessellator.TorusAndVaseAreClosedWhereTheyShouldBe
+      SurfaceTessellator.TriangleCountFallsAsTheToleranceGrows
+      SurfaceTessellator.SphereVerticesLieOnTheSphereAndNormalsPointOutward
+      SurfaceTessellator.MultiPatchModelHasNoBoundaryEdgesWhereItsPatchesJoin
+      SurfaceTessellator.SphereFromEightPatchesIsClosed
+      SurfaceTessellator.RationalSphereGetsTheTrianglesItsShapeNeeds
+      SurfaceTessellator.TextureCoordinatesAreTheNormalizedParameters
+      SurfaceTessellatorThreads.TheSameMeshBitForBitWithOneTwoAndFourThreads
+      SurfaceTessellatorThreads.TheSameMeshAsTheSerialLoopBefore
+      SurfaceTessellatorThreads.BudgetErrorsNameThePatchAndTheBudgetItHadLeft
+      SimplifyMeshes.KeepsTheBudgetAndTheSilhouette
+      SimplifyMeshes.TheBudgetGoesWhereTheSurfaceIsCurved
+      ArcLength.MonotoneInBothDirections
+      ArcLength.ConstantCurveHasZeroLength
+      FrameSampler.ParameterTimingMovesTUniformlyInTime
+      FrameSampler.SpeedIsThePositionDerivativeInTime
+      FrameSampler.ArcLengthTimingSpacesFramesEquallyByAnIndependentMeasure
+      IsCompleteImage.RejectsSmallFilesCutAtEveryByte
+    )
+    filter=$(IFS=:; echo "${slow[*]}")
+    GTEST_FILTER="-$filter" ctest --test-dir "$san_dir" --output-on-failure -j "$jobs" \
+      -R "^($(IFS='|'; echo "${suites[*]}"))[.]whole\$|^fuzz_replay_|^sanitizer_canary[.]"
   else
     cmake --build "$san_dir" -j "$jobs"
-    ctest --test-dir "$san_dir" --output-on-failure -j "$jobs"
+    step_end "sanitizer build ($sanitize)"
+    step_start
+    ctest --test-dir "$san_dir" --output-on-failure -j "$jobs" -E '[.]whole$'
   fi
-  echo "tools/test.sh: sanitizer run ($sanitize) took $(($(date +%s) - start)) s" >&2
+  step_end "sanitizer suite ($sanitize)"
 fi
 
 if [ -n "$fuzz" ]; then
-  "$root/tools/fuzz.sh" "$fuzz"
+  step_start
+  FLYPATH_FUZZ_DIR=$san_dir "$root/tools/fuzz.sh" "$fuzz"
+  step_end "fuzzing ($fuzz s per target)"
 fi
 
 if [ $farm -eq 1 ]; then
