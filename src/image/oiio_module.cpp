@@ -47,13 +47,28 @@ LoadedModule open(const std::string& path) {
   if (!entry)
     return failure(path, std::string("the file has no ") + FLYPATH_OIIO_MODULE_ENTRY +
                              " function, so it is not flypath's module");
+  // The module's own version where it says it (image/oiio_module_abi.h), before its table.
+  const std::string ours = std::to_string(FLYPATH_OIIO_ABI_VERSION);
+  const std::string install = "; install the flypath_oiio.so built with this flypath";
+  const auto mismatch = [&](uint32_t theirs) {
+    return failure(path, "the module is of another flypath: its table is version " +
+                             std::to_string(theirs) + ", this flypath's is version " + ours +
+                             install);
+  };
+  if (void* version = ::dlsym(handle, FLYPATH_OIIO_MODULE_VERSION_ENTRY)) {
+    const uint32_t theirs = reinterpret_cast<FlypathOiioModuleVersionEntry>(version)();
+    if (theirs != FLYPATH_OIIO_ABI_VERSION) return mismatch(theirs);
+  }
   const FlypathOiioModule* module =
       reinterpret_cast<FlypathOiioModuleEntry>(entry)(FLYPATH_OIIO_ABI_VERSION);
-  if (!module || module->abiVersion != FLYPATH_OIIO_ABI_VERSION ||
-      module->size < sizeof(FlypathOiioModule))
-    return failure(path, "the module is of another flypath (it has no table of version " +
-                             std::to_string(FLYPATH_OIIO_ABI_VERSION) +
-                             "); install the flypath_oiio.so built with this flypath");
+  if (!module)
+    return failure(path, "the module is of another, older flypath: it has no table of version " +
+                             ours + " and does not say which it has" + install);
+  if (module->abiVersion != FLYPATH_OIIO_ABI_VERSION) return mismatch(module->abiVersion);
+  if (module->size < sizeof(FlypathOiioModule))
+    return failure(path, "the module is broken: its table of version " + ours + " has " +
+                             std::to_string(module->size) + " bytes, this flypath's " +
+                             std::to_string(sizeof(FlypathOiioModule)) + install);
   LoadedModule loaded;
   loaded.module = module;
   return loaded;

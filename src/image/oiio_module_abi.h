@@ -11,10 +11,15 @@
 // the module and reports failure as a status and a message; flypath's side turns them back
 // into its own exceptions (Error for bad input, IoError for the environment).
 //
-// The module exports one symbol, FLYPATH_OIIO_MODULE_ENTRY:
+// The module exports two symbols. FLYPATH_OIIO_MODULE_ENTRY:
 //   const FlypathOiioModule* flypath_oiio_module(uint32_t abiVersion);
-// which returns its table for abiVersion == FLYPATH_OIIO_ABI_VERSION and NULL otherwise.
-// Change FLYPATH_OIIO_ABI_VERSION with any change to this file.
+// returns its table for abiVersion == FLYPATH_OIIO_ABI_VERSION and NULL otherwise.
+// FLYPATH_OIIO_MODULE_VERSION_ENTRY:
+//   uint32_t flypath_oiio_module_abi_version(void);
+// returns the FLYPATH_OIIO_ABI_VERSION it was built with, so that a flypath of another version
+// can say which it found (modules of versions 1 and 2 built before it existed lack it).
+// Change FLYPATH_OIIO_ABI_VERSION with any change to the table or the types it uses; these
+// two functions stay as they are in every version.
 
 #include <stddef.h>
 #include <stdint.h>
@@ -25,6 +30,7 @@ extern "C" {
 
 #define FLYPATH_OIIO_ABI_VERSION 2u
 #define FLYPATH_OIIO_MODULE_ENTRY "flypath_oiio_module"
+#define FLYPATH_OIIO_MODULE_VERSION_ENTRY "flypath_oiio_module_abi_version"
 
 // What a function of the table reports.
 typedef enum {
@@ -161,6 +167,7 @@ typedef struct {
 } FlypathOiioModule;
 
 typedef const FlypathOiioModule* (*FlypathOiioModuleEntry)(uint32_t abiVersion);
+typedef uint32_t (*FlypathOiioModuleVersionEntry)(void);
 
 #ifdef __cplusplus
 }  // extern "C"

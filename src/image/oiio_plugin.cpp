@@ -54,3 +54,7 @@ extern "C" __attribute__((visibility("default"))) const FlypathOiioModule* flypa
   if (abiVersion != FLYPATH_OIIO_ABI_VERSION) return nullptr;
   return flypath::image::oiio_plugin::table();
 }
+
+extern "C" __attribute__((visibility("default"))) uint32_t flypath_oiio_module_abi_version() {
+  return FLYPATH_OIIO_ABI_VERSION;
+}

@@ -26,4 +26,9 @@ if(FLYPATH_BUILD_TESTS)
     target_compile_definitions(${test} PRIVATE FLYPATH_BINARY="$<TARGET_FILE:flypath>")
     add_dependencies(${test} flypath)
   endforeach()
+  # OiioLoading's modules of another flypath (tests/image/other_abi_module.cpp).
+  target_compile_definitions(app_test PRIVATE
+    FLYPATH_NEWER_OIIO_MODULE="$<TARGET_FILE:oiio_test_module_newer>"
+    FLYPATH_UNVERSIONED_OIIO_MODULE="$<TARGET_FILE:oiio_test_module_unversioned>")
+  add_dependencies(app_test oiio_test_module_newer oiio_test_module_unversioned)
 endif()

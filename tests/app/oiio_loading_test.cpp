@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
+#include "image/oiio_module_abi.h"
 #include "tiny_render_scene.h"
 
 namespace flypath::testing {
@@ -196,6 +197,40 @@ TEST_F(OiioLoading, BrokenModulesAreEnvironmentErrors) {
         << describe(run);
   }
   EXPECT_TRUE(workFiles().empty());
+}
+
+TEST_F(OiioLoading, ModuleOfAnotherAbiVersionIsRefusedNamingBothVersions) {
+  // A newer flypath's module (tests/image/other_abi_module.cpp), which says its version.
+  const std::string ours = std::to_string(FLYPATH_OIIO_ABI_VERSION);
+  const std::string newer = FLYPATH_NEWER_OIIO_MODULE;
+  RunResult run = runWith({"FLYPATH_OIIO_MODULE=" + newer}, renderArgs(work_, {}));
+  EXPECT_EQ(run.status, 1) << describe(run);
+  EXPECT_EQ(run.err, newer +
+                         ": error: cannot load flypath's OpenImageIO module (it reads and writes "
+                         "the images): the module is of another flypath: its table is version " +
+                         std::to_string(FLYPATH_OIIO_ABI_VERSION + 1) +
+                         ", this flypath's is version " + ours +
+                         "; install the flypath_oiio.so built with this flypath\n")
+      << describe(run);
+  EXPECT_TRUE(workFiles().empty()) << "no frame, no manifest";
+  // An older one, from before modules said their version: ours is named, and what is missing.
+  const std::string older = FLYPATH_UNVERSIONED_OIIO_MODULE;
+  run =
+      runWith({"FLYPATH_OIIO_MODULE=" + older}, renderArgs(work_, {"--frames", "1"}, "f_###.exr"));
+  EXPECT_EQ(run.status, 1) << describe(run);
+  EXPECT_EQ(run.err, older +
+                         ": error: cannot load flypath's OpenImageIO module (it reads and writes "
+                         "the images): the module is of another, older flypath: it has no table "
+                         "of version " +
+                         ours +
+                         " and does not say which it has; install the flypath_oiio.so built "
+                         "with this flypath\n")
+      << describe(run);
+  EXPECT_TRUE(workFiles().empty()) << "no frame, no manifest";
+  // This flypath's own module says this flypath's version (and so is loaded: the render works).
+  run = runWith({"FLYPATH_OIIO_MODULE=" + modulePath()}, renderArgs(work_, {"--frames", "0"}));
+  EXPECT_EQ(run.status, 0) << describe(run);
+  EXPECT_TRUE(fs::exists(work_ / "f_000.png"));
 }
 
 TEST_F(OiioLoading, ModuleBesideTheProgramComesFirst) {

@@ -12,6 +12,19 @@ if(FLYPATH_BUILD_TESTS)
       texture_cache_test.cpp
       tone_map_test.cpp
     LIBS flypath_image PkgConfig::OpenImageIO flypath_glm)
+  # Stand-ins for the OpenImageIO module of another flypath (other_abi_module.cpp), which
+  # app_test's OiioLoading tests hand to the real binary through $FLYPATH_OIIO_MODULE.
+  foreach(kind newer unversioned)
+    add_library(oiio_test_module_${kind} MODULE other_abi_module.cpp)
+    set_target_properties(oiio_test_module_${kind} PROPERTIES PREFIX ""
+      OUTPUT_NAME flypath_oiio_${kind} CXX_VISIBILITY_PRESET hidden)
+    target_include_directories(oiio_test_module_${kind} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(oiio_test_module_${kind} PRIVATE flypath_warnings)
+  endforeach()
+  target_compile_definitions(oiio_test_module_newer PRIVATE
+    FLYPATH_TEST_MODULE_VERSION=FLYPATH_OIIO_ABI_VERSION+1 FLYPATH_TEST_MODULE_SAYS_VERSION=1)
+  target_compile_definitions(oiio_test_module_unversioned PRIVATE
+    FLYPATH_TEST_MODULE_VERSION=1 FLYPATH_TEST_MODULE_SAYS_VERSION=0)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
   flypath_add_benchmark(image_benchmark
