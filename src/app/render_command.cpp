@@ -464,6 +464,7 @@ void runRender(RenderCommandOptions options) {
     const path::CameraFrame& camera = sampled.frames[static_cast<size_t>(todo[k])];
     if (StopSignals::stopRequested()) break;
     render::Film film;
+    film.rgba = writer.reusablePixels();  // a frame already written, overwritten whole
     progress.begin(camera.frame);
     try {
       // With render.shutter the exact cameras of the path across the shutter interval.

@@ -55,12 +55,21 @@ std::size_t AsyncImageWriter::framesWritten() const {
   return written_;
 }
 
+std::vector<float> AsyncImageWriter::reusablePixels() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (spare_.empty()) return {};
+  std::vector<float> pixels = std::move(spare_.back());
+  spare_.pop_back();
+  return pixels;
+}
+
 void AsyncImageWriter::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return !queue_.empty() || closing_; });
     if (queue_.empty()) return;  // closing, and everything is written
     std::exception_ptr error;
+    std::vector<float> pixels;
     {
       ImageWriteJob job = std::move(queue_.front());
       queue_.pop_front();
@@ -71,7 +80,8 @@ void AsyncImageWriter::run() {
       } catch (...) {
         error = std::current_exception();
       }
-    }  // the frame's memory is released outside the lock
+      pixels = std::move(job.film.pixels);
+    }  // the rest of the frame's memory is released outside the lock
 
     lock.lock();
     if (error) {
@@ -79,6 +89,7 @@ void AsyncImageWriter::run() {
       queue_.clear();
     } else {
       ++written_;
+      if (!pixels.empty() && spare_.size() <= capacity_) spare_.push_back(std::move(pixels));
     }
     lock.unlock();
     changed_.notify_all();

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "image/float_image.h"
 #include "image/image_writer.h"
@@ -61,6 +62,12 @@ class AsyncImageWriter {
   // Frames written so far (for progress reports).
   std::size_t framesWritten() const;
 
+  // The pixel buffer (FloatImage::pixels) of a frame already written, for the next frame to
+  // render into instead of allocating and zeroing a new one (a 1280x720 frame is 14.7 MB, and
+  // the zeroing runs while the render threads wait); empty when none is free. Its contents
+  // are the old frame's: the caller overwrites every value. At most `capacity` + 1 are kept.
+  std::vector<float> reusablePixels();
+
  private:
   void run();
 
@@ -69,6 +76,7 @@ class AsyncImageWriter {
   mutable std::mutex mutex_;
   std::condition_variable changed_;  // queue, error or closing changed
   std::deque<ImageWriteJob> queue_;
+  std::vector<std::vector<float>> spare_;  // pixel buffers of frames written
   std::exception_ptr error_;
   std::size_t written_ = 0;
   bool closing_ = false;

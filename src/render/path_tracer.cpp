@@ -256,6 +256,7 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
   continuing_.clear();
   ShadingMaterial textured;  // a textured material at one hit
   sampleEnvironment(bounce);
+  recomputeTriangleHits();
 
   for (std::size_t k = 0; k < active_.size(); ++k) {
     const int index = active_[k];
@@ -271,17 +272,6 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
     const GeometryRecord& g = scene_.geometry->geometry(path.geomID);
     const ShadingMaterial* base = &materials[g.material];
     const glm::vec3 wo = -path.direction;
-    if (g.kind == GeometryKind::Triangles) {
-      // The same hit on every Embree kernel (render/triangle_hit.h).
-      TriangleHit hit;
-      if (intersectTriangle(g.positions, g.indices, path.primID, path.origin, path.direction,
-                            hit)) {
-        path.t = hit.t;
-        path.u = hit.u;
-        path.v = hit.v;
-        path.ng = hit.ng;
-      }
-    }
 
     // The hit point and its normals, both turned toward the viewer (two-sided surfaces).
     Surface s;
@@ -407,6 +397,31 @@ void PathTracer::shadeVertices(const FrameContext& frame, int bounce) {
     path.direction = glm::normalize(wi);
     path.bsdfPdf = next.pdf;
     continuing_.push_back(index);
+  }
+}
+
+void PathTracer::recomputeTriangleHits() {
+  // A loop of its own, with nothing else in between: each hit reads the index and vertex
+  // buffers (megabytes, wherever the rays happened to land) independently of the others, so
+  // the processor overlaps their cache misses; the vertex normals shading reads next are
+  // prefetched the same way.
+  for (const int index : active_) {
+    Path& path = paths_[index];
+    if (path.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    const GeometryRecord& g = scene_.geometry->geometry(path.geomID);
+    if (g.kind != GeometryKind::Triangles) continue;
+    // The same hit on every Embree kernel (render/triangle_hit.h).
+    TriangleHit hit;
+    if (intersectTriangle(g.positions, g.indices, path.primID, path.origin, path.direction, hit)) {
+      path.t = hit.t;
+      path.u = hit.u;
+      path.v = hit.v;
+      path.ng = hit.ng;
+    }
+    if (g.normals) {
+      const std::uint32_t* tri = g.indices + 3 * std::size_t(path.primID);
+      for (int k = 0; k < 3; ++k) __builtin_prefetch(g.normals + 3 * std::size_t(tri[k]));
+    }
   }
 }
 

@@ -131,6 +131,8 @@ class PathTracer {
   // The environment's light sample of every active path that hit a surface, before shading
   // (its numbers depend only on the path's sample and the bounce).
   void sampleEnvironment(int bounce);
+  // Every active path's triangle hit recomputed by render/triangle_hit.h, before shading.
+  void recomputeTriangleHits();
   void traceShadowRays(bool coherent);
   void traceBounceRays();
   // What a ray leaving in the unit `direction` sees when it escapes: the environment, MIS-

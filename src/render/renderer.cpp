@@ -168,7 +168,14 @@ void Renderer::renderFrame(const std::vector<path::CameraFrame>& shutter, int fr
   cameras.reserve(shutter.size());
   for (const path::CameraFrame& camera : shutter)
     cameras.push_back(makeLensCamera(camera, camera.fovYDegrees, s.width, s.height));
-  if (film.width != s.width || film.height != s.height) film = Film(s.width, s.height);
+  // A film of the right size is rendered into as it is (every pixel is written), e.g. the
+  // buffer of a frame already written (image::AsyncImageWriter::reusablePixels).
+  if (film.rgba.size() == 4 * std::size_t(s.width) * std::size_t(s.height)) {
+    film.width = s.width;
+    film.height = s.height;
+  } else {
+    film = Film(s.width, s.height);
+  }
   const std::size_t pixels = std::size_t(s.width) * std::size_t(s.height);
   const Aovs& aovs = impl.options.aovs;
   film.depth.assign(aovs.depth ? pixels : 0, 0.0f);

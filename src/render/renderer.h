@@ -53,7 +53,9 @@ class Renderer {
   // `frameNumber` (>= 0) seeds the noise when the seed mode is Animated. Throws flypath::Error for
   // a bad camera or field of view, or an Embree error.
   Film renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber);
-  // The same into an existing film (resized when needed), saving the allocation per frame.
+  // The same into an existing film, saving the allocation per frame: a film whose rgba holds
+  // the frame's 4 x width x height values is rendered into as it is (every value is
+  // overwritten; its AOV buffers are resized), any other is replaced by a new one.
   void renderFrame(const path::CameraFrame& camera, double fovYDegrees, int frameNumber,
                    Film& film);
 

@@ -58,27 +58,10 @@ SpecularAlbedo::SpecularAlbedo() {
   }
 }
 
-const SpecularAlbedo& SpecularAlbedo::instance() {
-  static const SpecularAlbedo tables;  // C++11 guarantees a thread-safe, single initialization
-  return tables;
-}
-
 SpecularAlbedo::Row SpecularAlbedo::row(float roughness) {
   const float y = std::clamp(roughness, 0.0f, 1.0f) * float(kRoughnessCount - 1);
   const int j0 = std::min(int(y), kRoughnessCount - 2);
   return {j0, y - float(j0)};
-}
-
-SpecularAlbedo::Terms SpecularAlbedo::directional(const Row& row, float mu) const {
-  const float x = std::clamp(mu * kMuCount - 0.5f, 0.0f, float(kMuCount - 1));
-  const int i0 = std::min(int(x), kMuCount - 2);
-  const float wi = x - float(i0);
-  const Terms* r0 = &table_[row.j0 * kMuCount + i0];
-  const Terms* r1 = r0 + kMuCount;
-  const float w00 = (1.0f - row.wj) * (1.0f - wi), w01 = (1.0f - row.wj) * wi;
-  const float w10 = row.wj * (1.0f - wi), w11 = row.wj * wi;
-  return {w00 * r0[0].a + w01 * r0[1].a + w10 * r1[0].a + w11 * r1[1].a,
-          w00 * r0[0].b + w01 * r0[1].b + w10 * r1[0].b + w11 * r1[1].b};
 }
 
 SpecularAlbedo::Terms SpecularAlbedo::average(const Row& row) const {

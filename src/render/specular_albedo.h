@@ -8,6 +8,7 @@
 // Szirmay-Kalos 2001) and to restore the energy a rough metal loses to multiple scattering
 // (Kulla and Conty, "Revisiting Physically Based Shading at Imageworks", 2017).
 
+#include <algorithm>
 #include <array>
 
 namespace flypath::render {
@@ -24,7 +25,10 @@ class SpecularAlbedo {
 
   // The tables, computed on first use (about 45 ms here; thread-safe), by stratified sampling of
   // visible normals: 1024 samples per node, the same in every process.
-  static const SpecularAlbedo& instance();
+  static const SpecularAlbedo& instance() {
+    static const SpecularAlbedo tables;  // C++11 guarantees a thread-safe, single initialization
+    return tables;
+  }
 
   // A row of the table at one roughness, for a material to keep.
   struct Row {
@@ -33,8 +37,19 @@ class SpecularAlbedo {
   };
   static Row row(float roughness);
 
-  // E's terms at mu = cos(theta) in [0, 1] (bilinear, clamped at the ends).
-  Terms directional(const Row& row, float mu) const;
+  // E's terms at mu = cos(theta) in [0, 1] (bilinear, clamped at the ends). Inline: the BSDF
+  // looks it up twice per light sample.
+  Terms directional(const Row& row, float mu) const {
+    const float x = std::clamp(mu * kMuCount - 0.5f, 0.0f, float(kMuCount - 1));
+    const int i0 = std::min(int(x), kMuCount - 2);
+    const float wi = x - float(i0);
+    const Terms* r0 = &table_[row.j0 * kMuCount + i0];
+    const Terms* r1 = r0 + kMuCount;
+    const float w00 = (1.0f - row.wj) * (1.0f - wi), w01 = (1.0f - row.wj) * wi;
+    const float w10 = row.wj * (1.0f - wi), w11 = row.wj * wi;
+    return {w00 * r0[0].a + w01 * r0[1].a + w10 * r1[0].a + w11 * r1[1].a,
+            w00 * r0[0].b + w01 * r0[1].b + w10 * r1[0].b + w11 * r1[1].b};
+  }
   // The cosine-weighted hemispherical average 2 * integral of E(mu) mu dmu, of the same
   // interpolated table, so that diffuse and multiple-scattering lobes built from it conserve
   // energy exactly.

@@ -1,5 +1,6 @@
 #include "image/async_image_writer.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -211,6 +212,43 @@ TEST(AsyncImageWriter, DestructorSwallowsAnError) {
     AsyncImageWriter writer(1, [](const ImageWriteJob&) { throw std::runtime_error("boom"); });
     writer.submit(job("f.png", 0, 1, 1));
   });
+}
+
+TEST(AsyncImageWriter, HandsBackThePixelBuffersOfFramesWritten) {
+  Gate gate;
+  AsyncImageWriter writer(2, [&](const ImageWriteJob&) { gate.pass(); });
+  std::vector<const float*> submitted;
+  for (int f = 0; f < 3; ++f) {  // one being written, two waiting
+    ImageWriteJob j = job("unused.exr", f, 4, 3);
+    submitted.push_back(j.film.pixels.data());
+    writer.submit(std::move(j));
+    if (f == 0) gate.waitForStarted(1);
+  }
+  EXPECT_TRUE(writer.reusablePixels().empty());  // nothing written yet
+  gate.open();
+  for (int f = 3; f < 6; ++f) {
+    ImageWriteJob j = job("unused.exr", f, 4, 3);
+    submitted.push_back(j.film.pixels.data());
+    writer.submit(std::move(j));
+  }
+  writer.finish();
+  // At most capacity + 1 buffers are kept, each one of the frames' own (no copy), whole.
+  std::vector<const float*> handedBack;
+  for (std::vector<float> pixels = writer.reusablePixels(); !pixels.empty();
+       pixels = writer.reusablePixels()) {
+    EXPECT_EQ(pixels.size(), 4u * 3u * 4u);
+    handedBack.push_back(pixels.data());
+  }
+  EXPECT_EQ(handedBack.size(), 3u);
+  for (const float* p : handedBack)
+    EXPECT_NE(std::find(submitted.begin(), submitted.end(), p), submitted.end());
+}
+
+TEST(AsyncImageWriter, KeepsNoBuffersOfFramesThatFailed) {
+  AsyncImageWriter writer(1, [](const ImageWriteJob&) { throw std::runtime_error("boom"); });
+  writer.submit(job("f.png", 0, 1, 1));
+  EXPECT_THROW(writer.finish(), std::runtime_error);
+  EXPECT_TRUE(writer.reusablePixels().empty());
 }
 
 TEST(AsyncImageWriter, MisuseIsALogicError) {

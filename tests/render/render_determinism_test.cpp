@@ -2,6 +2,8 @@
 // which frames are rendered, or which Renderer (process) renders it; the seed mode decides
 // whether the noise changes from frame to frame.
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "render/renderer.h"
@@ -64,6 +66,24 @@ TEST(RenderDeterminism, RenderingTheSameFrameTwiceGivesTheSameBits) {
   EXPECT_TRUE(testing::identical(first, again));
   // A second Renderer (as another process would build it) agrees too.
   EXPECT_TRUE(testing::identical(first, Renderer(scene, options).renderFrame(kCamera, 45.0, 7)));
+}
+
+TEST(RenderDeterminism, AFilmOfTheRightSizeIsOverwrittenWhole) {
+  // A film reused from another frame (image::AsyncImageWriter::reusablePixels) holds that
+  // frame's values, here NaN everywhere: every one of them is overwritten.
+  const scene::Scene scene = busyScene();
+  RenderOptions options;
+  options.threads = 2;
+  Renderer renderer(scene, options);
+  const Film fresh = renderer.renderFrame(kCamera, 45.0, 4);
+  Film reused;
+  reused.rgba.assign(fresh.rgba.size(), std::numeric_limits<float>::quiet_NaN());
+  const float* buffer = reused.rgba.data();
+  renderer.renderFrame(kCamera, 45.0, 4, reused);
+  EXPECT_EQ(reused.rgba.data(), buffer);  // rendered in place, not reallocated
+  EXPECT_EQ(reused.width, fresh.width);
+  EXPECT_EQ(reused.height, fresh.height);
+  EXPECT_TRUE(testing::identical(fresh, reused));
 }
 
 TEST(RenderDeterminism, SeedModeDecidesWhetherTheNoiseMoves) {
