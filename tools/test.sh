@@ -66,7 +66,13 @@ if [ -n "$sanitize" ]; then
   # TextureSystemImpl through a pointer of another type (sized delete of 1 byte for 184), in
   # every process that drops a TextureCache; flypath's own code has -Wdelete-non-virtual-dtor
   # (-Wall) for that mistake.
-  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0
+  # intercept_tls_get_addr=0: clang 14's runtime takes a dynamic TLS block whose address is 16
+  # past a page boundary for one with glibc 2.19's header (sanitizer_tls_get_addr.cpp) and reads
+  # a bogus range from the two words before it; LeakSanitizer's tracer then dies on SIGSEGV at
+  # exit ("Tracer caught signal 11"), in about half the renders that dlopen the OpenImageIO
+  # module (google/sanitizers#1322, fixed after LLVM 16). Heap reachable only from such blocks
+  # is still found through the threads' static TLS and the module's globals.
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0:intercept_tls_get_addr=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS=suppressions=$root/tools/sanitize/lsan.supp:print_suppressions=0
   if [ "$sanitize" = quick ]; then
