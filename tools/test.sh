@@ -74,7 +74,13 @@ if [ -n "$sanitize" ]; then
   # is still found through the threads' static TLS and the module's globals.
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0:intercept_tls_get_addr=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  export LSAN_OPTIONS=suppressions=$root/tools/sanitize/lsan.supp:print_suppressions=0
+  # The suppressions are read by every sanitized process, also those the tests run as the user
+  # nobody (setpriv): a copy any user can read, since the checkout may be in a private folder.
+  lsan_supp=$(mktemp "${TMPDIR:-/tmp}/flypath-lsan-XXXXXX.supp")
+  trap 'rm -f "$lsan_supp"' EXIT
+  cp "$root/tools/sanitize/lsan.supp" "$lsan_supp"
+  chmod 0644 "$lsan_supp"
+  export LSAN_OPTIONS=suppressions=$lsan_supp:print_suppressions=0
   if [ "$sanitize" = quick ]; then
     suites=(core_test spline_test path_test geometry_test sequence_test parse_test image_test)
     targets=("${suites[@]}" sanitizer_canary_heap_overflow sanitizer_canary_signed_overflow)
