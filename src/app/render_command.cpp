@@ -206,12 +206,13 @@ sequence::Shard chooseShard(const RenderCommandOptions& options) {
 // same pool) are started first, because glibc starts no thread while a dlopen runs; then
 // OpenImageIO (image/oiio_module.h) loads on a background thread while the scene is read,
 // tessellated and put in its BVH, instead of before the first frame's file (about 0.3 s of
-// CPU). Only frames need it: a video alone needs it only for the scene's textures, which load
-// it themselves.
-void startRender(geometry::WorkerThreads& workers, bool writeFrames,
+// CPU). Only PNG, JPEG and TIFF frames need it (EXR frames and AOV files are OpenEXR's,
+// image/exr_encoder.h): a video alone or EXR frames need it only for the scene's textures,
+// which load it themselves.
+void startRender(geometry::WorkerThreads& workers, bool framesNeedOiio,
                  std::optional<image::OiioModulePreload>& oiioPreload) {
   workers.start();
-  if (writeFrames) oiioPreload.emplace();
+  if (framesNeedOiio) oiioPreload.emplace();
 }
 
 void runRender(RenderCommandOptions options) {
@@ -393,7 +394,9 @@ void runRender(RenderCommandOptions options) {
   // Every refusal is behind us: start-up (startRender, below) and the output folders.
   geometry::WorkerThreads workers(options.threads);
   std::optional<image::OiioModulePreload> oiioPreload;
-  startRender(workers, writeFrames, oiioPreload);
+  const bool framesNeedOiio =
+      writeFrames && image::imageFormatFromPath(pattern.pattern()) != image::ImageFormat::Exr;
+  startRender(workers, framesNeedOiio, oiioPreload);
   prepareOutputFolders(
       videoAndFrameFiles(video ? options.output : std::string(),
                          writeFrames ? frameFileNames(pattern, todo) : std::vector<std::string>{}),
@@ -411,9 +414,10 @@ void runRender(RenderCommandOptions options) {
   render::Renderer renderer(scene, renderOptions, render::ReleaseMeshes{});
   const double readySeconds = std::chrono::duration<double>(Clock::now() - start).count();
   // Written once the scene built: a scene that fails to build leaves the folder untouched, and
-  // so does a flypath whose OpenImageIO module is missing (waiting for the preload here).
+  // so does a flypath whose OpenImageIO module is missing when the frames need it (waiting for
+  // the preload here).
   if (writeFrames) {
-    image::oiioModule();
+    if (framesNeedOiio) image::oiioModule();
     writeManifest(folder, manifest, !changes.empty());
   }
   const render::ResolvedSettings& settings = renderer.settings();

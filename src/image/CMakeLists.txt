@@ -11,6 +11,9 @@
 # GLOBAL, so tests/image links the same target to read files back.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO>=2.4 Imath)
+# OpenEXR itself (libopenexr-dev) for EXR frames (exr_encoder.cpp): a dozen small libraries,
+# already loaded by OpenImageIO's module, without it.
+pkg_check_modules(OpenEXR REQUIRED IMPORTED_TARGET GLOBAL OpenEXR>=3.1)
 find_package(Threads REQUIRED)
 
 # The OpenImageIO module: every call into OpenImageIO, behind the C table of
@@ -34,6 +37,7 @@ endif()
 add_library(flypath_image
   async_image_writer.cpp
   exposure_meter.cpp
+  exr_encoder.cpp
   procedural_images.cpp
   half_pixels.cpp
   image_format.cpp
@@ -47,7 +51,7 @@ add_library(flypath_image
 target_include_directories(flypath_image PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_image
   PUBLIC flypath_core flypath_glm Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE fmt::fmt flypath_warnings)
+  PRIVATE fmt::fmt PkgConfig::OpenEXR flypath_warnings)
 # Where this build put the module (the last place image/oiio_module.h looks), and the module
 # built with whatever links flypath_image.
 set_source_files_properties(oiio_module.cpp PROPERTIES

@@ -1,6 +1,7 @@
 #include "image/image_writer.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -17,6 +18,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "image/exr_encoder.h"
 #include "image/half_pixels.h"
 #include "image/image_format.h"
 #include "image/oiio_module.h"
@@ -136,6 +138,73 @@ void setMetadata(Attributes& spec, const FloatImage& film, const FrameMetadata& 
   spec.attribute("DateTime", "1970:01:01 00:00:00");
 }
 
+// The EXR file of `film` with the header `attributes` (OpenImageIO's names, mapped as its EXR
+// writer maps them), encoded by OpenEXR: colour in half (from `halves`, RGBA like the film,
+// or converted here) or float, extra channels in float.
+std::vector<unsigned char> encodeExrFile(const FloatImage& film,
+                                         const std::vector<FlypathOiioAttribute>& attributes,
+                                         bool half, int colourChannels, size_t initialCapacity,
+                                         const SourceLoc& loc) {
+  ExrEncodeRequest request;
+  request.width = film.width;
+  request.height = film.height;
+  request.initialCapacity = initialCapacity;
+  for (const FlypathOiioAttribute& attribute : attributes) {
+    const std::string name = attribute.name;
+    if (name == "compression") {
+      request.compression = attribute.stringValue;
+      continue;
+    }
+    if (name.rfind("oiio:", 0) == 0) continue;  // OpenImageIO's own, not written
+    // OpenImageIO's names of OpenEXR's standard attributes.
+    const std::string exrName = name == "worldtocamera"   ? "worldToCamera"
+                                : name == "worldtoscreen" ? "worldToScreen"
+                                : name == "worldtoNDC"    ? "worldToNDC"
+                                : name == "DateTime"      ? "capDate"
+                                                          : name;
+    switch (attribute.kind) {
+      case FLYPATH_OIIO_ATTRIBUTE_INT:
+        request.attributes.push_back({exrName, attribute.intValue});
+        break;
+      case FLYPATH_OIIO_ATTRIBUTE_DOUBLE:
+        request.attributes.push_back({exrName, attribute.doubleValue});
+        break;
+      case FLYPATH_OIIO_ATTRIBUTE_STRING:
+        request.attributes.push_back({exrName, std::string(attribute.stringValue)});
+        break;
+      case FLYPATH_OIIO_ATTRIBUTE_MATRIX44: {
+        std::array<float, 16> m;
+        std::copy(attribute.matrix, attribute.matrix + 16, m.begin());
+        request.attributes.push_back({exrName, m});
+        break;
+      }
+    }
+  }
+  std::vector<std::uint16_t> halves;  // RGBA, 4 per pixel like the film
+  if (colourChannels > 0 && half) {
+    halves.resize(film.pixels.size());
+    floatsToHalves(film.pixels.data(), halves.data(), film.pixels.size());
+  }
+  static const char* const kColourNames[] = {"R", "G", "B", "A"};
+  for (int c = 0; c < colourChannels; ++c) {
+    if (half)
+      request.channels.push_back({kColourNames[c], true, halves.data() + c,
+                                  FloatImage::kChannels * sizeof(std::uint16_t)});
+    else
+      request.channels.push_back(
+          {kColourNames[c], false, film.pixels.data() + c, FloatImage::kChannels * sizeof(float)});
+  }
+  const size_t extras = film.extraNames.size();
+  for (size_t c = 0; c < extras; ++c)
+    request.channels.push_back(
+        {film.extraNames[c], false, film.extraValues.data() + c, extras * sizeof(float)});
+  try {
+    return encodeExr(request);
+  } catch (const std::exception& e) {
+    throw IoError(loc, std::string("cannot encode the image: ") + e.what());
+  }
+}
+
 bool isValidExrCompression(const std::string& text) {
   const size_t colon = text.find(':');
   const std::string name = text.substr(0, colon);
@@ -229,64 +298,35 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
     throw Error(loc, "only EXR files hold extra channels (AOVs); write them to an .exr file");
   checkFolder(path);
 
-  // The pixels as the file wants them: for EXR the film itself (float) or its halves,
-  // converted here (half_pixels.h: F16C, the bits OpenImageIO's conversion gave, at a tenth of
-  // its cost), display values for the others.
   const bool alpha = options.alpha && format != ImageFormat::Jpeg;
   const int colourChannels = colour ? (alpha ? 4 : 3) : 0;
-  const int extraChannels = static_cast<int>(film.extraNames.size());
-  const int channels = colourChannels + extraChannels;
-  int fileType = FLYPATH_OIIO_UINT8;
-  DisplayImage display;
-  std::vector<std::uint16_t> halves;  // RGBA, 4 per pixel like the film
+  Attributes spec;
+  setMetadata(spec, film, metadata, format);
   if (format == ImageFormat::Exr) {
-    fileType = options.exrPixelType == ExrPixelType::Half ? FLYPATH_OIIO_HALF : FLYPATH_OIIO_FLOAT;
-    if (fileType == FLYPATH_OIIO_HALF && colour && extraChannels == 0) {
-      halves.resize(film.pixels.size());
-      floatsToHalves(film.pixels.data(), halves.data(), film.pixels.size());
-    }
-  } else {
-    display = toneMapImage(film, options.toneMap, alpha);
+    // Through OpenEXR itself, the bytes OpenImageIO's writer gave (image/exr_encoder.h), with
+    // the halves converted here (half_pixels.h: F16C, the bits OpenImageIO's conversion gave,
+    // at a tenth of its cost). In memory first, then written and checked by flypath (below).
+    spec.attribute("compression", parseExrCompression(options.exrCompression, loc));
+    const bool half = options.exrPixelType == ExrPixelType::Half;
+    const size_t channels = static_cast<size_t>(colourChannels) + film.extraNames.size();
+    const std::vector<unsigned char> bytes = encodeExrFile(
+        film, spec.list(), half, colourChannels,
+        pixelCount * channels * (half ? sizeof(std::uint16_t) : sizeof(float)) + (64u << 10), loc);
+    writeFileAtomically(path, bytes.data(), bytes.size());
+    return;
   }
 
+  // The display values of the other formats, through OpenImageIO.
+  const DisplayImage display = toneMapImage(film, options.toneMap, alpha);
   FlypathOiioEncodeRequest request{};
   request.format = imageFormatName(format);
   request.path = path.c_str();
   request.width = film.width;
   request.height = film.height;
-  request.channels = channels;
-  request.fileType = fileType;
-  // With extra channels: their names and formats after the colour's, and the pixels
-  // interleaved as the file has them.
-  std::vector<const char*> channelNames;
-  std::vector<int> channelTypes;
-  std::vector<float> interleaved;
-  if (extraChannels > 0) {
-    static const char* const kColourNames[] = {"R", "G", "B", "A"};
-    channelNames.assign(kColourNames, kColourNames + colourChannels);
-    for (const std::string& name : film.extraNames) channelNames.push_back(name.c_str());
-    channelTypes.assign(static_cast<size_t>(colourChannels), fileType);
-    channelTypes.resize(static_cast<size_t>(channels), FLYPATH_OIIO_FLOAT);
-    request.channelNames = channelNames.data();
-    request.channelTypes = channelTypes.data();
-    request.alphaChannel = colourChannels == 4 ? 3 : -1;
-    const auto z = std::find(film.extraNames.begin(), film.extraNames.end(), "Z");
-    request.zChannel =
-        z == film.extraNames.end() ? -1 : colourChannels + int(z - film.extraNames.begin());
-    interleaved.resize(pixelCount * static_cast<size_t>(channels));
-    for (size_t p = 0; p < pixelCount; ++p) {
-      float* out = interleaved.data() + p * static_cast<size_t>(channels);
-      for (int c = 0; c < colourChannels; ++c) out[c] = film.pixels[p * FloatImage::kChannels + c];
-      for (int c = 0; c < extraChannels; ++c)
-        out[colourChannels + c] = film.extraValues[p * static_cast<size_t>(extraChannels) + c];
-    }
-  }
-  Attributes spec;
-  setMetadata(spec, film, metadata, format);
+  request.channels = colourChannels;
+  request.fileType = FLYPATH_OIIO_UINT8;
   switch (format) {
     case ImageFormat::Exr:
-      spec.attribute("compression", parseExrCompression(options.exrCompression, loc));
-      spec.attribute("oiio:ColorSpace", "Linear");
       break;
     case ImageFormat::Png:
       spec.attribute("png:compressionLevel", options.pngCompressionLevel);
@@ -302,12 +342,10 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
       spec.attribute("tiff:write_exif", 0);
       break;
   }
-  if (isDisplayFormat(format)) {
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    // The display values already have straight alpha; without this PNG and TIFF output would
-    // divide the color by alpha a second time.
-    if (alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
-  }
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  // The display values already have straight alpha; without this PNG and TIFF output would
+  // divide the color by alpha a second time.
+  if (alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
 
   // Encode into memory, then write the bytes ourselves. OpenImageIO 2.4 does not check every
   // write: its PNG writer reports success for a file cut short by a full disk, and libjpeg's
@@ -315,28 +353,11 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
   // half way, and the file I/O below checks every call. The buffer starts with room for the
   // file uncompressed (and its header), so that it is not copied as it grows; only the pages
   // written are ever touched.
-  request.initialCapacity = pixelCount * static_cast<size_t>(channels) *
-                                (format != ImageFormat::Exr      ? 1
-                                 : fileType == FLYPATH_OIIO_HALF ? sizeof(std::uint16_t)
-                                                                 : sizeof(float)) +
-                            (64u << 10);
+  request.initialCapacity = pixelCount * static_cast<size_t>(colourChannels) + (64u << 10);
   request.attributes = spec.list().data();
   request.attributeCount = spec.list().size();
-  if (extraChannels > 0) {
-    request.pixelType = FLYPATH_OIIO_FLOAT;
-    request.pixels = interleaved.data();
-  } else if (!halves.empty()) {
-    request.pixelType = FLYPATH_OIIO_HALF;
-    request.pixels = halves.data();
-    request.xstride = FloatImage::kChannels * sizeof(std::uint16_t);  // RGB of RGBA
-  } else if (format == ImageFormat::Exr) {
-    request.pixelType = FLYPATH_OIIO_FLOAT;
-    request.pixels = film.pixels.data();
-    request.xstride = FloatImage::kChannels * sizeof(float);  // RGB of RGBA if no alpha
-  } else {
-    request.pixelType = FLYPATH_OIIO_UINT8;
-    request.pixels = display.pixels.data();
-  }
+  request.pixelType = FLYPATH_OIIO_UINT8;
+  request.pixels = display.pixels.data();
   const FlypathOiioModule& oiio = oiioModule();
   FlypathOiioBytes* encoded = nullptr;
   OiioText message;

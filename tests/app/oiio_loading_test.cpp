@@ -122,8 +122,15 @@ TEST_F(OiioLoading, BadPathErrorsDoNotLoadOpenImageIo) {
 TEST_F(OiioLoading, RenderLoadsOpenImageIoToWriteFrames) {
   expectLoaded(renderArgs(work_, {"--frames", "0"}));
   EXPECT_TRUE(fs::exists(work_ / "f_000.png"));
-  expectLoaded(renderArgs(work_ / "exr", {"--frames", "1"}, "f_###.exr"));
+  // EXR frames, and their AOV channels, are written by OpenEXR itself (image/exr_encoder.h).
+  expectNotLoaded(renderArgs(work_ / "exr", {"--frames", "1"}, "f_###.exr"), 0);
   EXPECT_TRUE(fs::exists(work_ / "exr" / "f_001.exr"));
+  expectNotLoaded(
+      renderArgs(work_ / "aov", {"--frames", "1", "--aovs", "depth,normal"}, "f_###.exr"), 0);
+  EXPECT_TRUE(fs::exists(work_ / "aov" / "f_001.exr"));
+  // A PNG frame's AOVs are EXR files beside it, but the frame itself is OpenImageIO's.
+  expectLoaded(renderArgs(work_ / "png_aov", {"--frames", "1", "--aovs", "depth"}));
+  EXPECT_TRUE(fs::exists(work_ / "png_aov" / "f_001.depth.exr"));
   // A folder of other settings is refused before OpenImageIO is loaded.
   expectNotLoaded(renderArgs(work_, {"--frames", "1"}, "f_###.exr"), 2);
   // --plan renders nothing.
@@ -165,6 +172,11 @@ TEST_F(OiioLoading, MissingModuleIsAnEnvironmentError) {
                          "flypath_oiio) and installed beside the flypath program\n")
       << describe(run);
   EXPECT_TRUE(workFiles().empty()) << "no frame, no manifest";
+  // EXR frames do not need it.
+  const RunResult exr = runWith({"FLYPATH_OIIO_MODULE=" + missing},
+                                renderArgs(work_ / "exr", {"--frames", "0"}, "f_###.exr"));
+  EXPECT_EQ(exr.status, 0) << describe(exr);
+  EXPECT_TRUE(fs::exists(work_ / "exr" / "f_000.exr"));
   // Commands that need no image do not miss it.
   const RunResult check =
       runWith({"FLYPATH_OIIO_MODULE=" + missing}, {"check", pathFile().string()});
@@ -215,8 +227,7 @@ TEST_F(OiioLoading, ModuleOfAnotherAbiVersionIsRefusedNamingBothVersions) {
   EXPECT_TRUE(workFiles().empty()) << "no frame, no manifest";
   // An older one, from before modules said their version: ours is named, and what is missing.
   const std::string older = FLYPATH_UNVERSIONED_OIIO_MODULE;
-  run =
-      runWith({"FLYPATH_OIIO_MODULE=" + older}, renderArgs(work_, {"--frames", "1"}, "f_###.exr"));
+  run = runWith({"FLYPATH_OIIO_MODULE=" + older}, renderArgs(work_, {"--frames", "1"}));
   EXPECT_EQ(run.status, 1) << describe(run);
   EXPECT_EQ(run.err, older +
                          ": error: cannot load flypath's OpenImageIO module (it reads and writes "

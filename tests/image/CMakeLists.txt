@@ -5,6 +5,7 @@ if(FLYPATH_BUILD_TESTS)
     SOURCES
       async_image_writer_test.cpp
       exposure_meter_test.cpp
+      exr_encoder_test.cpp
       half_pixels_test.cpp
       image_format_test.cpp
       image_reader_test.cpp
