@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 
 #include "render/ggx.h"
 
 namespace flypath::render {
 
 namespace {
+
+#include "render/specular_albedo_table.inc"
 
 constexpr int kStrata = 32;  // kStrata^2 samples per node
 
@@ -36,7 +40,47 @@ SpecularAlbedo::Terms integrate(float mu, float alpha) {
 
 }  // namespace
 
-SpecularAlbedo::SpecularAlbedo() {
+SpecularAlbedo SpecularAlbedo::committed() {
+  SpecularAlbedo tables;
+  static_assert(std::size(kCommittedTable) == kMuCount * kRoughnessCount);
+  static_assert(std::size(kCommittedAverage) == kRoughnessCount);
+  for (std::size_t k = 0; k < std::size(kCommittedTable); ++k)
+    tables.table_[k] = {kCommittedTable[k][0], kCommittedTable[k][1]};
+  for (std::size_t k = 0; k < std::size(kCommittedAverage); ++k)
+    tables.average_[k] = {kCommittedAverage[k][0], kCommittedAverage[k][1]};
+  return tables;
+}
+
+std::string SpecularAlbedo::tableSource() const {
+  std::string text =
+      "// The GGX albedo tables of render/specular_albedo.h, as SpecularAlbedo::integrated()\n"
+      "// computes them. Generated: "
+      "FLYPATH_WRITE_ALBEDO_TABLE=src/render/specular_albedo_table.inc\n"
+      "// build/tests/render/render_test --gtest_filter='SpecularAlbedoTable.*'; do not edit.\n"
+      "// {a, b} per node, E = f0 a + b; rows of constant roughness.\n"
+      "constexpr float kCommittedTable[][2] = {\n";
+  char line[96];
+  for (const Terms& t : table_) {
+    std::snprintf(line, sizeof line, "    {%a, %a},\n", double(t.a), double(t.b));
+    text += line;
+  }
+  text +=
+      "};\n// Their cosine-weighted averages, per roughness.\nconstexpr float "
+      "kCommittedAverage[][2] = {\n";
+  for (const Terms& t : average_) {
+    std::snprintf(line, sizeof line, "    {%a, %a},\n", double(t.a), double(t.b));
+    text += line;
+  }
+  return text + "};\n";
+}
+
+SpecularAlbedo SpecularAlbedo::integrated() {
+  SpecularAlbedo tables;
+  tables.computeTables();
+  return tables;
+}
+
+void SpecularAlbedo::computeTables() {
   for (int j = 0; j < kRoughnessCount; ++j) {
     const float alpha = ggx::alphaFromRoughness(float(j) / float(kRoughnessCount - 1));
     for (int i = 0; i < kMuCount; ++i)

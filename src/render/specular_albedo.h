@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 
 namespace flypath::render {
 
@@ -23,12 +24,19 @@ class SpecularAlbedo {
     float b = 0.0f;
   };
 
-  // The tables, computed on first use (about 45 ms here; thread-safe), by stratified sampling of
-  // visible normals: 1024 samples per node, the same in every process.
+  // The tables, as committed in specular_albedo_table.inc: integrated() computed them once and
+  // for all, since its 1.1 million GGX samples cost 50-100 ms of every render's start-up, on
+  // one thread. render_test's SpecularAlbedoTable tests prove the two bit for bit the same
+  // (and rewrite the file when asked to).
   static const SpecularAlbedo& instance() {
-    static const SpecularAlbedo tables;  // C++11 guarantees a thread-safe, single initialization
+    static const SpecularAlbedo tables = committed();  // thread-safe, single initialization
     return tables;
   }
+  // The tables computed by stratified sampling of visible normals: 1024 samples per node, the
+  // same in every process.
+  static SpecularAlbedo integrated();
+  // The C++ text of specular_albedo_table.inc holding these tables (hexadecimal floats: exact).
+  std::string tableSource() const;
 
   // A row of the table at one roughness, for a material to keep.
   struct Row {
@@ -56,7 +64,9 @@ class SpecularAlbedo {
   Terms average(const Row& row) const;
 
  private:
-  SpecularAlbedo();
+  SpecularAlbedo() = default;
+  static SpecularAlbedo committed();
+  void computeTables();
   std::array<Terms, kMuCount * kRoughnessCount> table_{};  // [j * kMuCount + i]
   std::array<Terms, kRoughnessCount> average_{};
 };

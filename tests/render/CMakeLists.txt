@@ -13,6 +13,7 @@ if(FLYPATH_BUILD_TESTS)
       render_scene_test.cpp
       sampler_test.cpp
       sampling_warps_test.cpp
+      specular_albedo_test.cpp
       surface_textures_test.cpp
       triangle_hit_test.cpp
     LIBS flypath_render flypath_image)
