@@ -26,13 +26,13 @@ namespace {
 using testing::fileContents;
 using testing::TemporaryFolder;
 
-constexpr int kWidth = 41;  // odd sizes: a last block of lines cut short for every method
-constexpr int kHeight = 37;
+constexpr int kFilmWidth = 41;  // odd sizes: a last block of lines cut short for every method
+constexpr int kFilmHeight = 37;
 
 // A film with the values that make conversions differ: smooth shading, zeros of both signs,
 // values beyond half's range, half's denormals and values below them, and alpha in steps.
 FloatImage edgeFilm() {
-  FloatImage film = testing::testFilm(kWidth, kHeight);
+  FloatImage film = testing::testFilm(kFilmWidth, kFilmHeight);
   const float specials[] = {0.0f,     -0.0f,    65504.0f, 65520.0f, 1e6f,     -70000.0f,
                             6.0e-8f,  -3.0e-6f, 1e-9f,    0.5f,     1.0f / 3, 2049.0f,
                             65519.0f, 5.96e-8f, 2.98e-8f, -1.0f,    1e30f,    0.1f};
@@ -157,7 +157,7 @@ TEST(ExrEncoder, SameBytesAsOpenImageIoWithAovChannels) {
   TemporaryFolder folder;
   FloatImage film = edgeFilm();
   film.extraNames = {"Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"};
-  const size_t pixels = size_t(kWidth) * size_t(kHeight);
+  const size_t pixels = size_t(kFilmWidth) * size_t(kFilmHeight);
   film.extraValues.resize(pixels * film.extraNames.size());
   for (size_t i = 0; i < film.extraValues.size(); ++i)
     film.extraValues[i] = i % 11 == 0 ? std::numeric_limits<float>::infinity()  // depth: a miss
@@ -170,8 +170,8 @@ TEST(ExrEncoder, SameBytesAsOpenImageIoWithAovChannels) {
   }
   // AOVs alone (a PNG frame's depth.exr file): no colour channels.
   FloatImage aovs;
-  aovs.width = kWidth;
-  aovs.height = kHeight;
+  aovs.width = kFilmWidth;
+  aovs.height = kFilmHeight;
   aovs.extraNames = {"Z"};
   aovs.extraValues.assign(film.extraValues.begin(), film.extraValues.begin() + long(pixels));
   EXPECT_TRUE(flypathFile(folder.file("flypath_z.exr"), aovs, true, true, "piz") ==
@@ -181,14 +181,14 @@ TEST(ExrEncoder, SameBytesAsOpenImageIoWithAovChannels) {
 TEST(ExrEncoder, EncodesInMemoryTheSameOnAnyNumberOfThreads) {
   const FloatImage film = edgeFilm();
   ExrEncodeRequest request;
-  request.width = kWidth;
-  request.height = kHeight;
+  request.width = kFilmWidth;
+  request.height = kFilmHeight;
   for (int c = 0; c < 4; ++c)
     request.channels.push_back(
         {std::string(1, "RGBA"[c]), false, film.pixels.data() + c, 4 * sizeof(float)});
   request.attributes = {{"flypath:frame", 3}, {"flypath:time", 0.125}, {"note", std::string("x")}};
   const std::vector<unsigned char> one = encodeExr(request);
-  ASSERT_GT(one.size(), size_t(kWidth) * kHeight);
+  ASSERT_GT(one.size(), size_t(kFilmWidth) * kFilmHeight);
   EXPECT_EQ(one[0], 0x76);  // OpenEXR's magic number
   EXPECT_EQ(one[1], 0x2f);
   for (const int threads : {1, 2, 4}) {
