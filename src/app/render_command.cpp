@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <set>
@@ -333,22 +334,42 @@ void runRender(RenderCommandOptions options) {
   // frame folder and get one.
   const std::filesystem::path folder =
       std::filesystem::path(pattern.fileName(frames.empty() ? 0 : frames.front())).parent_path();
-  sequence::RenderManifest manifest =
-      renderManifest(options.sceneFile, options.pathFile, description, resolved, pattern.pattern(),
-                     writeOptions.alpha, writeOptions.exrCompression,
-                     exposure.metered ? std::string("auto") : fmt::format("{}", exposure.stops),
-                     options.isa, FLYPATH_VERSION);
-  if (!aovOutputs.empty()) {
-    std::string names;
-    for (const AovOutput* aov : aovOutputs)
-      names += (names.empty() ? "" : ",") + std::string(aov->name);
-    manifest.settings.emplace_back("aovs", names);
-  }
+  const auto makeManifest = [&] {
+    sequence::RenderManifest made =
+        renderManifest(options.sceneFile, options.pathFile, description, resolved,
+                       pattern.pattern(), writeOptions.alpha, writeOptions.exrCompression,
+                       exposure.metered ? std::string("auto") : fmt::format("{}", exposure.stops),
+                       options.isa, FLYPATH_VERSION);
+    if (!aovOutputs.empty()) {
+      std::string names;
+      for (const AovOutput* aov : aovOutputs)
+        names += (names.empty() ? "" : ",") + std::string(aov->name);
+      made.settings.emplace_back("aovs", names);
+    }
+    return made;
+  };
   const ManifestPolicy policy = options.overwrite      ? ManifestPolicy::Replace
                                 : options.resumeAnyway ? ManifestPolicy::MixAnyway
                                                        : ManifestPolicy::Refuse;
-  const std::vector<std::string> changes =
-      writeFrames ? checkManifest(folder, manifest, policy) : std::vector<std::string>{};
+  // The manifest's fingerprints read every input file whole (FNV-1a, one byte after the
+  // other: about 50 ms for a 38 MB mesh). Where the folder has no manifest yet, or --overwrite
+  // replaces it, no comparison can refuse the render, so they are computed on a thread of
+  // their own while the scene is built and waited for only to write the manifest (with
+  // --threads 1, here, before the render).
+  std::error_code noManifest;
+  const bool folderHasManifest = std::filesystem::exists(
+      (folder.empty() ? std::filesystem::path(".") : folder) / sequence::kManifestFileName,
+      noManifest);
+  std::future<sequence::RenderManifest> pendingManifest;
+  sequence::RenderManifest manifest;
+  if (writeFrames && (!folderHasManifest || policy == ManifestPolicy::Replace) &&
+      resolved.threads != 1)
+    pendingManifest = std::async(std::launch::async, makeManifest);
+  else
+    manifest = makeManifest();
+  std::vector<std::string> changes = writeFrames && !pendingManifest.valid()
+                                         ? checkManifest(folder, manifest, policy)
+                                         : std::vector<std::string>{};
   if (!changes.empty() && policy == ManifestPolicy::MixAnyway) {
     std::string mixed;
     for (const std::string& change : changes) {
@@ -418,6 +439,10 @@ void runRender(RenderCommandOptions options) {
   // the preload here).
   if (writeFrames) {
     if (framesNeedOiio) image::oiioModule();
+    if (pendingManifest.valid()) {
+      manifest = pendingManifest.get();
+      changes = checkManifest(folder, manifest, policy);  // refuses nothing (above)
+    }
     writeManifest(folder, manifest, !changes.empty());
   }
   const render::ResolvedSettings& settings = renderer.settings();

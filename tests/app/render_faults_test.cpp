@@ -279,6 +279,43 @@ TEST_F(RenderFaults, ResumeRefusesOtherSettingsAndTouchesNothing) {
   EXPECT_NE(readFile(folder / ".flypath-manifest.json").find("\"spp\": \"3\""), std::string::npos);
 }
 
+// Where the folder has no manifest, or --overwrite replaces it, the fingerprints are computed
+// while the scene is built (on a thread of their own, unless --threads 1): the manifest is
+// the same either way, and a later --resume compares the mesh's fingerprint it recorded.
+TEST_F(RenderFaults, ManifestIsTheSameWhetherItsFingerprintsWaitForTheSceneOrNot) {
+  writeFile(root_ / "quad.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n");
+  const fs::path scene = root_ / "mesh.yaml";
+  writeFile(scene, std::string(kScene) + "  - {type: mesh, file: quad.obj, material: clay}\n");
+  const auto renderInto = [&](const fs::path& folder, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render",
+                                     scene.string(),
+                                     pathFile().string(),
+                                     "-o",
+                                     (folder / "f_###.png").string(),
+                                     "-q",
+                                     "--frames",
+                                     "0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+  };
+  const fs::path serial = work_ / "serial", parallel = work_ / "parallel";
+  ASSERT_EQ(renderInto(serial, {"--threads", "1"}).status, 0);
+  ASSERT_EQ(renderInto(parallel, {"--threads", "2"}).status, 0);
+  const std::string manifest = readFile(serial / ".flypath-manifest.json");
+  EXPECT_NE(manifest.find("\"mesh quad.obj\": \""), std::string::npos) << manifest;
+  EXPECT_EQ(readFile(parallel / ".flypath-manifest.json"), manifest);
+  ASSERT_EQ(renderInto(serial, {"--threads", "2", "--overwrite"}).status, 0);
+  EXPECT_EQ(readFile(serial / ".flypath-manifest.json"), manifest);
+  // A folder with a manifest compares before any work.
+  const RunResult resumed = renderInto(parallel, {"--threads", "2", "--resume"});
+  EXPECT_EQ(resumed.status, 0) << describe(resumed);
+  writeFile(root_ / "quad.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0.5\nv -1 1 0\nf 1 2 3 4\n");
+  const RunResult edited = renderInto(parallel, {"--threads", "2", "--resume"});
+  EXPECT_EQ(edited.status, 2) << describe(edited);
+  EXPECT_NE(edited.err.find("the mesh quad.obj's contents (fingerprint "), std::string::npos)
+      << edited.err;
+}
+
 // Shards started at once into one folder share one manifest and together equal one run.
 TEST_F(RenderFaults, ConcurrentShardsShareOneManifest) {
   const auto expected = reference({});
