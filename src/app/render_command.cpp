@@ -310,6 +310,9 @@ void runRender(RenderCommandOptions options) {
   renderOptions.height = height;
   const render::ResolvedSettings resolved =
       render::resolveSettings(description.render, renderOptions);
+  // OpenEXR compresses on as many threads as the render traces on (as OpenImageIO's writer
+  // did): beside tracing they take its CPU either way, and the last frame's file is done sooner.
+  writeOptions.exrThreads = resolved.threads;
   image::VideoOptions videoOptions{width, height, options.fps.value_or(cameraPath.fps), options.crf,
                                    writeOptions.toneMap};
   if (video)
@@ -624,11 +627,12 @@ void registerRenderCommand(CLI::App& app) {
   auto options = std::make_shared<RenderCommandOptions>();
   CLI::App* command = app.add_subcommand(
       "render",
-      "Render the frames of a camera path through a scene with Embree and write them through\n"
-      "OpenImageIO; the format follows the extension (.exr linear half float with the camera in\n"
-      "the header; .png, .jpg, .tif tone-mapped sRGB). Frame numbers are those of\n"
-      "'flypath sample'. -o flythrough.mp4|.mov|.webm writes a video through ffmpeg instead\n"
-      "(H.264 or VP9, yuv420p, at the path's fps; the frames are piped, not kept on disk).");
+      "Render the frames of a camera path through a scene with Embree and write them; the\n"
+      "format follows the extension (.exr linear half float with the camera in the header,\n"
+      "through OpenEXR; .png, .jpg, .tif tone-mapped sRGB, through OpenImageIO). Frame numbers\n"
+      "are those of 'flypath sample'. -o flythrough.mp4|.mov|.webm writes a video through\n"
+      "ffmpeg instead (H.264 or VP9, yuv420p, at the path's fps; the frames are piped, not\n"
+      "kept on disk).");
   command->add_option("scene", options->sceneFile, "Scene file (scenes/*.yaml)")->required();
   command->add_option("path", options->pathFile, "Camera path file (paths/*.yaml)")->required();
   command

@@ -11,6 +11,7 @@
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -95,6 +96,9 @@ std::vector<unsigned char> encodeExr(const ExrEncodeRequest& request) {
                        Imf::Slice(type, static_cast<char*>(const_cast<void*>(channel.base)),
                                   channel.xStride, channel.xStride * std::size_t(request.width)));
   }
+  // OpenEXR's blocks go to its global pool of threads, which must have as many.
+  if (request.threads > 0 && Imf::globalThreadCount() < request.threads)
+    Imf::setGlobalThreadCount(request.threads);
   MemoryStream stream(request.initialCapacity);
   {
     Imf::OutputFile file(stream, header, request.threads);

@@ -41,7 +41,8 @@ struct ExrEncodeRequest {
   // image_writer.h's parseExrCompression() returns it (zip:1 ... zip:9, dwaa:45).
   std::string compression = "piz";
   std::vector<ExrAttribute> attributes;
-  // OpenEXR's worker threads for the line blocks' compression (0: the calling thread only).
+  // OpenEXR's worker threads for the line blocks' compression (0: the calling thread only);
+  // its global pool grows to this many (Imf::setGlobalThreadCount) and stays so.
   int threads = 0;
   // A first guess at the file's size, so that the buffer is rarely copied as it grows.
   std::size_t initialCapacity = 0;

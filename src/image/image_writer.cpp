@@ -144,8 +144,9 @@ void setMetadata(Attributes& spec, const FloatImage& film, const FrameMetadata& 
 std::vector<unsigned char> encodeExrFile(const FloatImage& film,
                                          const std::vector<FlypathOiioAttribute>& attributes,
                                          bool half, int colourChannels, size_t initialCapacity,
-                                         const SourceLoc& loc) {
+                                         int threads, const SourceLoc& loc) {
   ExrEncodeRequest request;
+  request.threads = threads > 1 ? threads : 0;
   request.width = film.width;
   request.height = film.height;
   request.initialCapacity = initialCapacity;
@@ -311,7 +312,8 @@ void writeImage(const std::string& path, const FloatImage& film, const ImageWrit
     const size_t channels = static_cast<size_t>(colourChannels) + film.extraNames.size();
     const std::vector<unsigned char> bytes = encodeExrFile(
         film, spec.list(), half, colourChannels,
-        pixelCount * channels * (half ? sizeof(std::uint16_t) : sizeof(float)) + (64u << 10), loc);
+        pixelCount * channels * (half ? sizeof(std::uint16_t) : sizeof(float)) + (64u << 10),
+        options.exrThreads, loc);
     writeFileAtomically(path, bytes.data(), bytes.size());
     return;
   }

@@ -30,6 +30,9 @@ struct ImageWriteOptions {
   // for noisy frames, up to 2.6x larger for noise-free ones (image_benchmark); zip (level 4)
   // is the smallest lossless choice for clean frames.
   std::string exrCompression = "piz";
+  // .exr only: OpenEXR's threads compressing the file's blocks of lines beside the calling
+  // thread (0 or 1: the calling thread alone). The bytes are the same on any number.
+  int exrThreads = 0;
   // .png only: the zlib level, 0 (store) ... 9 (smallest), lossless at every level. 3 writes a
   // 1280x720 frame about twice as fast as libpng's default 6, for a file 3% (noisy frames) to
   // 35% (clean frames) larger (image_benchmark).

@@ -119,8 +119,9 @@ std::string oiioFile(const std::string& path, const FloatImage& film, bool alpha
 }
 
 std::string flypathFile(const std::string& path, const FloatImage& film, bool alpha, bool half,
-                        const std::string& compression) {
+                        const std::string& compression, int threads = 0) {
   ImageWriteOptions options;
+  options.exrThreads = threads;
   options.alpha = alpha;
   options.exrPixelType = half ? ExrPixelType::Half : ExrPixelType::Float;
   options.exrCompression = compression;
@@ -142,7 +143,8 @@ TEST(ExrEncoder, SameBytesAsOpenImageIoForEveryCompressionAndLayout) {
         const std::string name =
             std::string(compression) + (alpha ? "_rgba" : "_rgb") + (half ? "_half" : "_float");
         const std::string ours =
-            flypathFile(folder.file("flypath_" + name + ".exr"), film, alpha, half, compression);
+            flypathFile(folder.file("flypath_" + name + ".exr"), film, alpha, half, compression,
+                        compared % 3);  // OpenEXR's threads: 0, 1 or 2
         const std::string theirs =
             oiioFile(folder.file("oiio_" + name + ".exr"), film, alpha, half, compression);
         ASSERT_GT(ours.size(), 1000u) << name;
