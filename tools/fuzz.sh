@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (clang, ASan + UBSan, in the sanitizer build folder that
 # tools/test.sh --sanitize shares: tools/sanitize/configure.sh) and runs each for SECONDS
 # (default 60), FLYPATH_JOBS (default nproc) at a time, each on one core.
-#   tools/fuzz.sh [SECONDS] [TARGET...]     targets: path_loader scene_loader mesh_obj mesh_ply sequence
+#   tools/fuzz.sh [SECONDS] [TARGET...]     targets: path_loader scene_loader mesh_obj mesh_ply mesh_gltf sequence
 # The working corpus grows in build-sanitize/corpus/TARGET (seeded from paths/, scenes/,
 # ../shared/data and tests/fuzz/seeds); a crash, hang (> 10 s for one input) or leak is
 # written to build-sanitize/artifacts/TARGET/ and fails the run. Copy it into
@@ -15,7 +15,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(path_loader scene_loader mesh_obj mesh_ply sequence)
+[ ${#targets[@]} -gt 0 ] || targets=(path_loader scene_loader mesh_obj mesh_ply mesh_gltf sequence)
 build_dir=${FLYPATH_FUZZ_DIR:-${FLYPATH_SANITIZE_DIR:-$root/build-sanitize}}
 jobs=${FLYPATH_JOBS:-$(nproc)}
 shared=$root/../shared/data
@@ -36,6 +36,7 @@ seed() {  # seed TARGET: copies the seed files of TARGET into its corpus
       cp "$root"/scenes/meshes/*.obj "$corpus"/
       [ -d "$shared" ] && cp "$shared"/edge_cases/obj/*.obj "$shared"/cornell/*.obj "$corpus"/ ;;
     mesh_ply) [ -d "$shared" ] && cp "$shared"/edge_cases/ply/*.ply "$corpus"/ ;;
+    mesh_gltf) cp "$root"/tests/fuzz/seeds/mesh_gltf/*.gltf "$root"/tests/fuzz/seeds/mesh_gltf/*.glb "$corpus"/ ;;
     sequence) cp "$root"/tests/fuzz/seeds/sequence/* "$corpus"/ ;;
   esac
   cp "$root"/tests/fuzz/regressions/"$1"/* "$corpus"/ 2>/dev/null || true
@@ -53,7 +54,10 @@ fuzz() {
   local keep=()
   [ -n "${FLYPATH_FUZZ_KEEP_GOING:-}" ] && keep=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   local dict=()
-  case $target in path_loader | scene_loader) dict=(-dict="$root/tests/fuzz/yaml.dict") ;; esac
+  case $target in
+    path_loader | scene_loader) dict=(-dict="$root/tests/fuzz/yaml.dict") ;;
+    mesh_gltf) dict=(-dict="$root/tests/fuzz/gltf.dict") ;;
+  esac
   echo "flypath fuzz: $target for ${seconds} s (log: $log)" >&2
   # Findings of this run only: what an earlier run left in artifacts/ was reported then.
   local stamp=$build_dir/.fuzz-start-$target

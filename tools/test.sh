@@ -84,7 +84,7 @@ if [ -n "$sanitize" ]; then
   if [ "$sanitize" = quick ]; then
     suites=(core_test spline_test path_test geometry_test sequence_test parse_test image_test)
     targets=("${suites[@]}" sanitizer_canary_heap_overflow sanitizer_canary_signed_overflow)
-    for t in path_loader scene_loader mesh_obj mesh_ply sequence; do
+    for t in path_loader scene_loader mesh_obj mesh_ply mesh_gltf sequence; do
       targets+=("fuzz_replay_$t")
       [ -n "$fuzz" ] && targets+=("fuzz_$t")  # built here, in the same build command
     done

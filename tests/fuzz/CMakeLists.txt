@@ -8,7 +8,7 @@
 # A build with both (tools/test.sh --sanitize=quick, which CI runs) has both kinds: one clang
 # build whose instrumented libraries serve the fuzz targets and the sanitizer tests.
 set(FLYPATH_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
-set(flypath_fuzz_targets path_loader scene_loader mesh_obj mesh_ply sequence)
+set(flypath_fuzz_targets path_loader scene_loader mesh_obj mesh_ply mesh_gltf sequence)
 set(flypath_fuzz_source_path_loader fuzz_path_loader.cpp)
 set(flypath_fuzz_libs_path_loader flypath_parse flypath_path)
 set(flypath_fuzz_seeds_path_loader ${PROJECT_SOURCE_DIR}/paths)
@@ -21,6 +21,9 @@ set(flypath_fuzz_seeds_mesh_obj ${FLYPATH_SHARED_DATA}/edge_cases/obj ${FLYPATH_
 set(flypath_fuzz_source_mesh_ply fuzz_mesh_import.cpp)
 set(flypath_fuzz_libs_mesh_ply flypath_geometry)
 set(flypath_fuzz_seeds_mesh_ply ${FLYPATH_SHARED_DATA}/edge_cases/ply)
+set(flypath_fuzz_source_mesh_gltf fuzz_mesh_gltf.cpp)
+set(flypath_fuzz_libs_mesh_gltf flypath_geometry)
+set(flypath_fuzz_seeds_mesh_gltf ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh_gltf)
 set(flypath_fuzz_source_sequence fuzz_sequence.cpp)
 set(flypath_fuzz_libs_sequence flypath_sequence)
 set(flypath_fuzz_seeds_sequence ${CMAKE_CURRENT_SOURCE_DIR}/seeds/sequence)
