@@ -21,7 +21,13 @@ add_library(flypath_geometry
   primitives.cpp
   surface_tessellator.cpp
   triangle_mesh.cpp
-  worker_threads.cpp)
+  worker_threads.cpp
+  gltf_json_path.cpp
+  gltf_structure.cpp)
+# Compiled on their own in unity builds (FLYPATH_UNITY): the batches of the files above stay
+# as they were (their file-local helpers share names).
+set_source_files_properties(gltf_json_path.cpp gltf_structure.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(flypath_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flypath_geometry
   PUBLIC flypath_spline flypath_core flypath_glm

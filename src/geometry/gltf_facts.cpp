@@ -8,11 +8,14 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "geometry/gltf_json_path.h"
+#include "geometry/gltf_structure.h"
 
 namespace flypath::geometry {
 
@@ -22,22 +25,6 @@ using nlohmann::json;
 
 std::string quotedPath(const std::filesystem::path& file) {
   return "'" + file.string() + "'";
-}
-
-// The 1-based line and column of byte `offset` (0-based) of `text`.
-SourceLoc locationOf(const std::filesystem::path& file, const std::string& text,
-                     std::size_t offset) {
-  offset = std::min(offset, text.size());
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return SourceLoc{file.string(), line, column};
 }
 
 // nlohmann's message without its "[json.exception.parse_error.101] parse error at line 1,
@@ -58,8 +45,14 @@ std::uint32_t littleEndian32(const unsigned char* bytes) {
          std::uint32_t(bytes[3]) << 24;
 }
 
-// The JSON text of a .glb (binary glTF: 12-byte header, then the JSON chunk).
-std::string glbJson(const std::filesystem::path& file, const std::string& bytes,
+// The chunks of a .glb (binary glTF: a 12-byte header, the JSON chunk, then the BIN chunk if
+// the file has one; glTF 2.0 §4): the JSON text, and the BIN chunk's bytes.
+struct GlbChunks {
+  std::string json;
+  std::optional<std::string> bin;
+};
+
+GlbChunks glbChunks(const std::filesystem::path& file, const std::string& bytes,
                     const SourceLoc& where) {
   const auto fail = [&](const std::string& what) {
     throw Error(where, "the glTF file " + quotedPath(file) + " is not a valid .glb: " + what);
@@ -75,7 +68,18 @@ std::string glbJson(const std::filesystem::path& file, const std::string& bytes,
   if (std::uint64_t(length) + 20 > bytes.size())
     fail("its JSON chunk claims " + std::to_string(length) + " bytes but the file has only " +
          std::to_string(bytes.size() - 20) + " after the header");
-  return bytes.substr(20, length);
+  GlbChunks chunks;
+  chunks.json = bytes.substr(20, length);
+  // The next chunk starts on a 4-byte boundary; BIN is the only other chunk flypath reads.
+  const std::uint64_t next = (std::uint64_t(length) + 20 + 3) / 4 * 4;
+  if (next + 8 <= bytes.size() && littleEndian32(data + next + 4) == 0x004E4942u) {
+    const std::uint32_t binLength = littleEndian32(data + next);
+    if (next + 8 + binLength > bytes.size())
+      fail("its BIN chunk claims " + std::to_string(binLength) + " bytes but the file has only " +
+           std::to_string(bytes.size() - next - 8) + " after the chunk's header");
+    chunks.bin = bytes.substr(std::size_t(next + 8), binLength);
+  }
+  return chunks;
 }
 
 // Where the string `needle` ("\"name\"") first occurs in `text` after `from`; npos if not.
@@ -83,7 +87,7 @@ std::size_t findAfter(const std::string& text, const std::string& needle, std::s
   return from == std::string::npos ? std::string::npos : text.find(needle, from);
 }
 
-double number(const json& object, const char* key, double fallback) {
+double jsonNumberOr(const json& object, const char* key, double fallback) {
   const auto it = object.find(key);
   return it != object.end() && it->is_number() ? it->get<double>() : fallback;
 }
@@ -104,7 +108,7 @@ TextureTransform textureTransform(const json& textureInfo) {
   };
   transform.offset = pair("offset", glm::dvec2(0.0));
   transform.scale = pair("scale", glm::dvec2(1.0));
-  transform.rotation = number(*khr, "rotation", 0.0);
+  transform.rotation = jsonNumberOr(*khr, "rotation", 0.0);
   return transform;
 }
 
@@ -126,19 +130,19 @@ GltfMaterialFacts materialFacts(const json& material) {
   facts.baseColor = textureTransform(member(pbr, "baseColorTexture"));
   facts.metallicRoughness = textureTransform(member(pbr, "metallicRoughnessTexture"));
   facts.normal = textureTransform(member(material, "normalTexture"));
-  facts.normalScale = number(member(material, "normalTexture"), "scale", 1.0);
+  facts.normalScale = jsonNumberOr(member(material, "normalTexture"), "scale", 1.0);
   facts.emissive = textureTransform(member(material, "emissiveTexture"));
   if (const auto mode = material.find("alphaMode"); mode != material.end() && mode->is_string()) {
     if (*mode == "MASK") facts.alphaMode = AlphaMode::Mask;
     if (*mode == "BLEND") facts.alphaMode = AlphaMode::Blend;
   }
-  facts.alphaCutoff = number(material, "alphaCutoff", 0.5);
+  facts.alphaCutoff = jsonNumberOr(material, "alphaCutoff", 0.5);
   if (const auto sided = material.find("doubleSided");
       sided != material.end() && sided->is_boolean())
     facts.doubleSided = sided->get<bool>();
   facts.emissiveStrength =
-      number(member(member(material, "extensions"), "KHR_materials_emissive_strength"),
-             "emissiveStrength", 1.0);
+      jsonNumberOr(member(member(material, "extensions"), "KHR_materials_emissive_strength"),
+                   "emissiveStrength", 1.0);
   return facts;
 }
 
@@ -150,6 +154,51 @@ std::string extensionKind(const std::string& name) {
   if (name == "KHR_texture_basisu" || name == "EXT_texture_webp")
     return "textures in a format flypath does not read";
   return "not implemented by flypath";
+}
+
+// The document as Assimp 5.2 is to read it: only what flypath renders, so that nothing else
+// of the file can trip Assimp. Animations, skins, cameras, morph targets and KHR_lights_punctual
+// lights go (flypath renders the static scene; Assimp 5.2 dereferences a skin's
+// inverseBindMatrices, which glTF makes optional, without looking), as do primitives without
+// POSITION (nothing to draw), long mesh names, and Draco-compressed primitives keep only their
+// uncompressed fallback.
+void assimpDocument(json& document) {
+  for (const char* unused : {"animations", "skins", "cameras"}) document.erase(unused);
+  if (const auto used = document.find("extensionsUsed");
+      used != document.end() && used->is_array()) {
+    json kept = json::array();
+    for (const json& name : *used)
+      if (name != "KHR_lights_punctual" && name != "KHR_draco_mesh_compression")
+        kept.push_back(name);
+    *used = std::move(kept);
+  }
+  if (const auto nodes = document.find("nodes"); nodes != document.end() && nodes->is_array())
+    for (json& node : *nodes)
+      if (node.is_object())
+        for (const char* unused : {"skin", "camera", "weights"}) node.erase(unused);
+  if (const auto meshes = document.find("meshes"); meshes != document.end() && meshes->is_array())
+    for (json& mesh : *meshes) {
+      if (!mesh.is_object()) continue;
+      mesh.erase("weights");
+      // Assimp 5.2 keeps names in fixed 1024-byte strings and appends "-<primitive>" to a
+      // mesh's; flypath does not use mesh names.
+      if (const auto name = mesh.find("name"); name != mesh.end() && name->is_string() &&
+                                               name->get_ref<const std::string&>().size() > 900)
+        mesh.erase("name");
+      const auto primitives = mesh.find("primitives");
+      if (primitives == mesh.end() || !primitives->is_array()) continue;
+      json kept = json::array();
+      for (json& primitive : *primitives) {
+        if (!primitive.is_object()) continue;
+        primitive.erase("targets");
+        const auto attributes = primitive.find("attributes");
+        if (attributes == primitive.end() || !attributes->is_object() ||
+            !attributes->contains("POSITION"))
+          continue;
+        kept.push_back(std::move(primitive));
+      }
+      *primitives = std::move(kept);
+    }
 }
 
 }  // namespace
@@ -179,7 +228,9 @@ GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& wher
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
   const bool binary = extension == ".glb";
-  const std::string text = binary ? glbJson(file, bytes, where) : bytes;
+  GlbChunks chunks;
+  if (binary) chunks = glbChunks(file, bytes, where);
+  const std::string& text = binary ? chunks.json : bytes;
 
   json document;
   try {
@@ -190,9 +241,21 @@ GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& wher
       throw Error(where, "the glTF file " + quotedPath(file) +
                              ": its JSON chunk does not parse at byte " + std::to_string(offset) +
                              ": " + parseReason(e));
-    throw Error(locationOf(file, text, offset),
+    throw Error(textLocation(file, text, offset),
                 "the glTF file is not valid JSON: " + parseReason(e) +
                     "; a .gltf is one JSON object (glTF 2.0)");
+  } catch (const json::exception& e) {
+    // A number beyond double's range ("number overflow parsing '1e400'"): at that number.
+    std::string what = e.what();
+    const std::size_t bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    std::size_t at = std::string::npos;
+    const std::size_t open = what.find('\''), close = what.rfind('\'');
+    if (open != std::string::npos && close > open)
+      at = text.find(what.substr(open + 1, close - open - 1));
+    throw Error(binary || at == std::string::npos ? where : textLocation(file, text, at),
+                "the glTF file " + quotedPath(file) + " holds JSON flypath cannot read: " + what +
+                    "; numbers must be within the range of a double");
   }
   const SourceLoc top = binary ? where : SourceLoc{file.string(), 1, 1};
   if (!document.is_object())
@@ -208,7 +271,7 @@ GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& wher
       version = v->get<std::string>();
   if (version.rfind("2.", 0) != 0) {
     const std::size_t at = text.find("\"asset\"");
-    throw Error(binary || at == std::string::npos ? top : locationOf(file, text, at),
+    throw Error(binary || at == std::string::npos ? top : textLocation(file, text, at),
                 "the glTF file " + quotedPath(file) +
                     (version.empty() ? std::string(" has no asset.version")
                                      : " is glTF version '" + version + "'") +
@@ -229,7 +292,7 @@ GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& wher
       std::string list;
       for (const std::string& s : supported) list += (list.empty() ? "" : ", ") + s;
       problems.push_back(Diagnostic{
-          binary || at == std::string::npos ? where : locationOf(file, text, at),
+          binary || at == std::string::npos ? where : textLocation(file, text, at),
           "the glTF file " + quotedPath(file) + " requires the extension '" + name + "' (" +
               extensionKind(name) + "), which flypath cannot read; it reads files that require " +
               list + " or nothing, so export the file without '" + name + "'"});
@@ -237,36 +300,43 @@ GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& wher
     if (!problems.empty()) throw Error(std::move(problems));
   }
 
+  // What Assimp trusts (geometry/gltf_structure.h).
+  checkGltfStructure(document,
+                     GltfSource{file, &text, binary, chunks.bin ? &*chunks.bin : nullptr});
+
   GltfFacts facts;
   if (const auto materials = document.find("materials");
-      materials != document.end() && materials->is_array() && !materials->empty()) {
+      materials != document.end() && materials->is_array()) {
     for (json& material : *materials) {
       facts.materials.push_back(materialFacts(material));
       if (material.is_object()) material["name"] = gltfMaterialTag(facts.materials.size() - 1);
     }
-    const std::string tagged = document.dump();
-    if (!binary) {
-      facts.taggedFile = tagged;
-    } else {
-      // The header and the tagged JSON chunk (padded with spaces to 4 bytes, as the
-      // specification asks), then the file's other chunks as they are.
-      std::string chunk = tagged;
-      while (chunk.size() % 4 != 0) chunk += ' ';
-      const std::size_t rest =
-          20 +
-          std::size_t(littleEndian32(reinterpret_cast<const unsigned char*>(bytes.data()) + 12));
-      std::string out = bytes.substr(0, 12);
-      const auto put32 = [&](std::size_t at, std::uint32_t v) {
-        for (int k = 0; k < 4; ++k) out[at + std::size_t(k)] = char((v >> (8 * k)) & 0xffu);
-      };
+  }
+  assimpDocument(document);
+  const std::string tagged = document.dump();
+  if (!binary) {
+    facts.taggedFile = tagged;
+  } else {
+    // The header, the tagged JSON chunk (padded with spaces to 4 bytes, as the specification
+    // asks) and the BIN chunk as it is: nothing else of the file reaches Assimp.
+    std::string chunk = tagged;
+    while (chunk.size() % 4 != 0) chunk += ' ';
+    std::string out = bytes.substr(0, 8) + std::string(12, '\0');
+    const auto put32 = [&](std::size_t at, std::uint32_t v) {
+      for (int k = 0; k < 4; ++k) out[at + std::size_t(k)] = char((v >> (8 * k)) & 0xffu);
+    };
+    put32(12, std::uint32_t(chunk.size()));
+    put32(16, 0x4E4F534Au);
+    out += chunk;
+    if (chunks.bin) {
+      const std::size_t header = out.size();
       out += std::string(8, '\0');
-      put32(12, std::uint32_t(chunk.size()));
-      put32(16, 0x4E4F534Au);
-      out += chunk;
-      if (rest < bytes.size()) out.append(bytes, rest, std::string::npos);
-      put32(8, std::uint32_t(out.size()));
-      facts.taggedFile = std::move(out);
+      put32(header, std::uint32_t(chunks.bin->size()));
+      put32(header + 4, 0x004E4942u);
+      out += *chunks.bin;
     }
+    put32(8, std::uint32_t(out.size()));
+    facts.taggedFile = std::move(out);
   }
   return facts;
 }
@@ -281,7 +351,7 @@ std::vector<ReferencedFile> gltfReferencedFiles(const std::filesystem::path& fil
     std::string extension = file.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
-    document = json::parse(extension == ".glb" ? glbJson(file, bytes, SourceLoc{}) : bytes);
+    document = json::parse(extension == ".glb" ? glbChunks(file, bytes, SourceLoc{}).json : bytes);
   } catch (const std::exception&) {
     return files;  // readGltfFacts says what is wrong with it
   }

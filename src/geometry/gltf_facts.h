@@ -50,9 +50,11 @@ struct GltfMaterialFacts {
 struct GltfFacts {
   std::vector<GltfMaterialFacts> materials;
   // The file as Assimp is to read it: the same glTF with each material's name replaced by
-  // gltfMaterialTag(its index), or empty when the file has no materials. Assimp 5.2 orders
-  // its materials by first use and drops unused ones, and glTF names may be missing or
-  // repeated, so the tag is what matches Assimp's material m to the file's entry.
+  // gltfMaterialTag(its index) (Assimp 5.2 orders its materials by first use and drops unused
+  // ones, and glTF names may be missing or repeated, so the tag is what matches Assimp's
+  // material m to the file's entry), without what flypath does not render (animations, skins,
+  // cameras, lights, morph targets: see assimpDocument in gltf_facts.cpp); a .glb as its
+  // header, this JSON chunk and its BIN chunk.
   std::string taggedFile;
 };
 
@@ -77,10 +79,11 @@ bool isGltfFile(const std::filesystem::path& file);
 
 // Reads the JSON of `file` (a .gltf, or the JSON chunk of a .glb) and checks it before Assimp
 // does. Throws flypath::Error for: JSON that does not parse (at its line and column in a
-// .gltf, at its byte in a .glb's chunk), a malformed .glb header, a top level that is not an
-// object, an `asset.version` that is not 2.x, and an extension in `extensionsRequired` that
-// is not supported (at that name in the file). Errors without a place in the file are
-// located at `where`.
+// .gltf, at its byte in a .glb's chunk), a malformed .glb header or BIN chunk, a top level that
+// is not an object, an `asset.version` that is not 2.x, an extension in `extensionsRequired`
+// that is not supported (at that name in the file), and every structural problem
+// checkGltfStructure finds (geometry/gltf_structure.h: indices, byte ranges, types, node
+// trees). Errors without a place in the file are located at `where`.
 GltfFacts readGltfFacts(const std::filesystem::path& file, const SourceLoc& where);
 
 }  // namespace flypath::geometry

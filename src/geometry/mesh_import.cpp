@@ -159,7 +159,10 @@ std::string embeddedTexturePath(const aiTexture& texture) {
   const std::size_t size = texture.mWidth;
   std::uint64_t hash = 1469598103934665603ull;  // FNV-1a
   for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 1099511628211ull;
-  std::string hint = texture.achFormatHint;
+  // The hint comes from the file (a glTF image's mimeType): letters and digits only.
+  std::string hint;
+  for (const char* c = texture.achFormatHint; *c != '\0' && c < texture.achFormatHint + 8; ++c)
+    if (std::isalnum(static_cast<unsigned char>(*c))) hint += *c;
   if (hint.empty()) hint = "png";
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "flypath-textures";
   std::filesystem::create_directories(folder);
@@ -462,10 +465,9 @@ const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path
   // change the geometry refused rather than misread.
   if (isGltfFile(file)) {
     GltfFacts read = readGltfFacts(file, loc);
-    // Assimp reads the materials under their tags, so they can be told apart (the importer
-    // owns the file system).
-    if (facts && !read.taggedFile.empty())
-      importer.SetIOHandler(new TaggedFileSystem(file.string(), std::move(read.taggedFile)));
+    // Assimp reads the checked document, the materials under their tags so they can be told
+    // apart (the importer owns the file system).
+    importer.SetIOHandler(new TaggedFileSystem(file.string(), std::move(read.taggedFile)));
     if (facts) *facts = std::move(read);
   }
 

@@ -4,6 +4,7 @@ if(FLYPATH_BUILD_TESTS)
   flypath_add_test(geometry_test
     SOURCES
       gltf_scene_test.cpp
+      gltf_structure_test.cpp
       mesh_distance_test.cpp
       mesh_import_test.cpp
       obj_reader_test.cpp
