@@ -249,6 +249,19 @@ TEST_F(GltfStructure, PrimitivesHaveEnoughVerticesForTheirMode) {
             "no error");
 }
 
+// Assimp 5.2 dereferences a skin's inverseBindMatrices, which glTF makes optional, without
+// looking (regressions/mesh_gltf/segv-assimp-skin-without-inverse-bind-matrices): flypath
+// renders the static scene and hands Assimp no skins, animations or cameras.
+TEST_F(GltfStructure, SkinsAnimationsAndCamerasAreLeftOut) {
+  const std::string skinned = with(
+      R"([{"name": "tri", "mesh": 0}])",
+      R"([{"name": "tri", "mesh": 0, "skin": 0, "camera": 0}],
+  "skins": [{"joints": [0]}], "cameras": [{"type": "perspective", "perspective": {"yfov": 1, "znear": 0.1}}],
+  "animations": [{"channels": [{"sampler": 5, "target": {"node": 0, "path": "rotation"}}], "samplers": []}])");
+  EXPECT_EQ(errorOf(skinned), "no error");
+  EXPECT_TRUE(hasVertex(importGltfScene(file_, {}), {1, 0, 0}));
+}
+
 TEST_F(GltfStructure, NodesFormTrees) {
   EXPECT_EQ(
       errorOf(with(
