@@ -4,7 +4,6 @@ if(FLYPATH_BUILD_TESTS)
   flypath_add_test(geometry_test
     SOURCES
       gltf_scene_test.cpp
-      gltf_structure_test.cpp
       mesh_distance_test.cpp
       mesh_import_test.cpp
       obj_reader_test.cpp
@@ -19,7 +18,10 @@ if(FLYPATH_BUILD_TESTS)
       surface_tessellator_threads_test.cpp
       triangle_mesh_test.cpp
       worker_threads_test.cpp
+      gltf_structure_test.cpp
     LIBS flypath_geometry TBB::tbb)
+  # On its own in unity builds (FLYPATH_UNITY): the other files keep their batches.
+  set_source_files_properties(gltf_structure_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
   flypath_add_benchmark(geometry_benchmark
