@@ -61,6 +61,22 @@ function(flypath_add_test name)
   endif()
 endfunction()
 
+# flypath_unity_groups(NAME GROUP source... [GROUP source...]...): where a suite's files share
+# file-local names (kPi, kWidth, readPicture, ...), its unity build (FLYPATH_UNITY) joins the
+# files of each GROUP, which share none, as one translation unit; files in no group are
+# compiled on their own. Without FLYPATH_UNITY every file is compiled on its own anyway.
+function(flypath_unity_groups name)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD_MODE GROUP)
+  set(group 0)
+  foreach(arg IN LISTS ARGN)
+    if(arg STREQUAL "GROUP")
+      math(EXPR group "${group} + 1")
+    else()
+      set_source_files_properties(${arg} PROPERTIES UNITY_GROUP "${name}_${group}")
+    endif()
+  endforeach()
+endfunction()
+
 # flypath_add_benchmark(NAME source... LIBS lib...): a Google Benchmark executable, not a test.
 function(flypath_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})

@@ -19,9 +19,12 @@ if(FLYPATH_BUILD_TESTS)
       spot_texture_test.cpp auto_exposure_test.cpp export_blender_test.cpp render_lens_test.cpp
       asset_commands_test.cpp render_exr_frames_test.cpp
     LIBS ${flypath_app_test_libs} PkgConfig::OpenImageIO)
-  # Not a unity build (top-level CMakeLists.txt): asset_commands_test and auto_exposure_test
-  # share file-local names (Picture, readPicture).
-  set_target_properties(app_image_test PROPERTIES UNITY_BUILD OFF)
+  # asset_commands_test.cpp and auto_exposure_test.cpp share file-local names (Picture,
+  # readPicture): a unity build of the others, asset_commands_test.cpp on its own.
+  flypath_unity_groups(app_image_test
+    GROUP render_command_test.cpp plot_view_browser_test.cpp gltf_render_test.cpp
+      spot_texture_test.cpp auto_exposure_test.cpp export_blender_test.cpp render_lens_test.cpp
+      render_exr_frames_test.cpp)
   foreach(test app_test app_image_test)
     target_compile_definitions(${test} PRIVATE FLYPATH_BINARY="$<TARGET_FILE:flypath>")
     add_dependencies(${test} flypath)

@@ -28,7 +28,12 @@ const std::vector<std::string> kColumns = {"frame", "time", "t",  "s",  "x",  "y
                                            "gy",    "gz",   "ux", "uy", "uz", "speed", "fov"};
 
 inline std::string examplePath(const std::string& name) {
-  return std::string(FLYPATH_SOURCE_DIR) + "/paths/" + name;
+  // Appended in place: GCC 12 at -O1 warns (-Warray-bounds, a false positive) on the inlined
+  // temporaries of std::string(...) + "..." + name in a unity batch.
+  std::string path = FLYPATH_SOURCE_DIR;
+  path += "/paths/";
+  path += name;
+  return path;
 }
 
 inline std::string readFile(const fs::path& file) {

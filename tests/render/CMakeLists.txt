@@ -17,9 +17,13 @@ if(FLYPATH_BUILD_TESTS)
       surface_textures_test.cpp
       triangle_hit_test.cpp
     LIBS flypath_render flypath_image)
-  # Not a unity build (top-level CMakeLists.txt): its files share file-local names (kPi,
-  # kWidth, Moments, coverageOptions, ...).
-  set_target_properties(render_test PROPERTIES UNITY_BUILD OFF)
+  # Its files share file-local names (kPi, kWidth, kCamera, ...): a unity build in groups
+  # that share none.
+  flypath_unity_groups(render_test
+    GROUP aov_test.cpp environment_light_test.cpp guided_cdf_test.cpp lens_camera_test.cpp
+      pinhole_camera_test.cpp render_determinism_test.cpp sampler_test.cpp
+      sampling_warps_test.cpp surface_textures_test.cpp triangle_hit_test.cpp
+    GROUP material_bsdf_test.cpp render_analytic_test.cpp render_scene_test.cpp)
 endif()
 if(FLYPATH_BUILD_BENCHMARKS)
   # Embree and TBB directly too: the benchmark times the probe's raw frame kernel beside the
