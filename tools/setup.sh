@@ -11,7 +11,7 @@ jobs=${FLYPATH_JOBS:-$(nproc)}
 
 # The packages of the README's dependency list.
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make ninja-build pkg-config
   libglm-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libembree-dev libtbb-dev libopenimageio-dev libopenexr-dev libassimp-dev libcairo2-dev
   fonts-dejavu-core
@@ -36,5 +36,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# A new build folder uses Ninja (ninja-build): it compiles a target's sources while the
+# libraries it links are still being built, where Make waits for each library first, so both
+# cores stay busy to the end (README "Tests and benchmarks"). A folder configured before keeps
+# its generator (CMake refuses to switch one).
+generator=()
+[ -f "$build_dir/CMakeCache.txt" ] || ! command -v ninja >/dev/null || generator=(-G Ninja)
+cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build_dir" -j "$jobs"
