@@ -84,7 +84,8 @@ if [ -n "$sanitize" ]; then
   if [ "$sanitize" = quick ]; then
     suites=(core_test spline_test path_test geometry_test sequence_test parse_test image_test)
     targets=("${suites[@]}" sanitizer_canary_heap_overflow sanitizer_canary_signed_overflow)
-    for t in path_loader scene_loader mesh_obj mesh_ply mesh_gltf sequence; do
+    fuzz_all=(path_loader scene_loader mesh_obj mesh_ply mesh_gltf sequence)
+    for t in "${fuzz_all[@]}"; do
       targets+=("fuzz_replay_$t")
       [ -n "$fuzz" ] && targets+=("fuzz_$t")  # built here, in the same build command
     done
@@ -117,15 +118,53 @@ if [ -n "$sanitize" ]; then
       IsCompleteImage.RejectsSmallFilesCutAtEveryByte
     )
     filter=$(IFS=:; echo "${slow[*]}")
-    GTEST_FILTER="-$filter" ctest --test-dir "$san_dir" --output-on-failure -j "$jobs" \
-      -R "^($(IFS='|'; echo "${suites[*]}"))[.]whole\$|^fuzz_replay_|^sanitizer_canary[.]"
+    slice_tests() {  # slice_tests JOBS
+      GTEST_FILTER="-$filter" ctest --test-dir "$san_dir" --output-on-failure -j "$1" \
+        -R "^($(IFS='|'; echo "${suites[*]}"))[.]whole\$|^fuzz_replay_|^sanitizer_canary[.]"
+    }
+    if [ -n "$fuzz" ] && [ "$jobs" -ge 2 ]; then
+      # With fuzzing too (--ci): the slice's tests, one executable at a time, are one more job
+      # beside the fuzz targets, $jobs jobs at a time (each fuzz target is one tools/fuzz.sh,
+      # its output in build-sanitize/fuzz-TARGET.out, printed at the end). Five targets two at
+      # a time would leave a core idle for the last one's SECONDS, and the tests too.
+      rm -f "$san_dir/slice.status"
+      (
+        status=0
+        slice_tests 1 || status=$?
+        echo "$status" >"$san_dir/slice.status"
+      ) &
+      running=1
+      for t in "${fuzz_all[@]}"; do
+        if [ "$running" -ge "$jobs" ]; then
+          wait -n || true
+          running=$((running - 1))
+        fi
+        FLYPATH_FUZZ_DIR=$san_dir FLYPATH_FUZZ_NO_BUILD=1 FLYPATH_JOBS=1 "$root/tools/fuzz.sh" \
+          "$fuzz" "$t" >"$san_dir/fuzz-$t.out" 2>&1 &
+        running=$((running + 1))
+      done
+      wait
+      fuzz_status=0
+      for t in "${fuzz_all[@]}"; do
+        cat "$san_dir/fuzz-$t.out"
+        [ "$(cat "$san_dir/fuzz-$t.status" 2>/dev/null)" = 0 ] || fuzz_status=1
+      done
+      step_end "sanitizer suite ($sanitize) and fuzzing ($fuzz s per target), side by side"
+      slice_status=$(cat "$san_dir/slice.status" 2>/dev/null || echo 1)
+      [ "$slice_status" -eq 0 ] || exit "$slice_status"
+      [ "$fuzz_status" -eq 0 ] || exit "$fuzz_status"
+      fuzz=  # done
+    else
+      slice_tests "$jobs"
+      step_end "sanitizer suite ($sanitize)"
+    fi
   else
     cmake --build "$san_dir" -j "$jobs"
     step_end "sanitizer build ($sanitize)"
     step_start
     ctest --test-dir "$san_dir" --output-on-failure -j "$jobs" -E '[.]whole$'
+    step_end "sanitizer suite ($sanitize)"
   fi
-  step_end "sanitizer suite ($sanitize)"
 fi
 
 if [ -n "$fuzz" ]; then
