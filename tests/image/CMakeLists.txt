@@ -13,6 +13,10 @@ if(FLYPATH_BUILD_TESTS)
       texture_cache_test.cpp
       tone_map_test.cpp
     LIBS flypath_image PkgConfig::OpenImageIO flypath_glm)
+  # exr_encoder_test.cpp on its own in unity builds (FLYPATH_UNITY): it came with the
+  # file-local names of image_writer_test.cpp (kWidth, kHeight), which broke the cold CI build
+  # (c91e212; renamed in 635f13d).
+  set_source_files_properties(exr_encoder_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   # Stand-ins for the OpenImageIO module of another flypath (other_abi_module.cpp), which
   # app_test's OiioLoading tests hand to the real binary through $FLYPATH_OIIO_MODULE.
   foreach(kind newer unversioned)
