@@ -125,8 +125,9 @@ if [ -n "$sanitize" ]; then
     if [ -n "$fuzz" ] && [ "$jobs" -ge 2 ]; then
       # With fuzzing too (--ci): the slice's tests, one executable at a time, are one more job
       # beside the fuzz targets, $jobs jobs at a time (each fuzz target is one tools/fuzz.sh,
-      # its output in build-sanitize/fuzz-TARGET.out, printed at the end). Five targets two at
-      # a time would leave a core idle for the last one's SECONDS, and the tests too.
+      # its output in build-sanitize/fuzz-TARGET.out, printed at the end), so both cores stay
+      # busy: an odd number of targets two at a time leaves one idle for the last one's
+      # SECONDS, and the tests' ctest run on its last long executables.
       rm -f "$san_dir/slice.status"
       (
         status=0
