@@ -72,11 +72,12 @@ class GltfStructure : public ::testing::Test {
     return text;
   }
 
-  // The whole error text of importing `json` as t.gltf, or "no error".
-  std::string errorOf(const std::string& json) {
-    std::ofstream(file_, std::ios::trunc | std::ios::binary) << json;
+  // The whole error text of importing `bytes` written as `file` (default t.gltf), or "no error".
+  std::string errorOf(const std::string& bytes) const { return errorOf(bytes, file_); }
+  static std::string errorOf(const std::string& bytes, const fs::path& file) {
+    std::ofstream(file, std::ios::trunc | std::ios::binary) << bytes;
     try {
-      importGltfScene(file_, {});
+      importGltfScene(file, {});
     } catch (const Error& e) {
       return e.what();
     }
@@ -348,15 +349,7 @@ TEST_F(GltfStructure, GlbBuffersComeFromTheBinChunk) {
   const std::uint16_t indices[] = {0, 1, 2};
   std::memcpy(&bin[36], indices, 6);
   const fs::path file = folder_ / "t.glb";
-  const auto errorOfGlb = [&](const std::string& bytes) -> std::string {
-    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
-    try {
-      importGltfScene(file, {});
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+  const auto errorOfGlb = [&](const std::string& bytes) { return errorOf(bytes, file); };
   EXPECT_EQ(errorOfGlb(glb(json, bin, 72)), "no error");
   EXPECT_EQ(errorOfGlb(glb(json, bin.substr(0, 64), 64)),
             file.string() +
